@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{1bbdfb25-56fd-e564-3bd5-3c3015249571}" description="Controller of the dual-stage 3D concrete printer: reference tracks, pre-tension, H-infinity, feed-forward and PI for the cable-driven coarse stage, task-space PI for the Stewart-Gough fine stage" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{71ab91dd-5e74-104c-7183-79ea80eafbbf}" description="Controller of the dual-stage 3D concrete printer: reference tracks, pre-tension, H-infinity, feed-forward and PI for the cable-driven coarse stage, task-space PI for the Stewart-Gough fine stage" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -265,151 +265,155 @@
       <Real start="0.1" unit="m/s" min="0.05" max="0.5"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="enable_hinf" valueReference="60" description="H-infinity term (needs resources/hinf.json)" causality="parameter" variability="fixed">
-      <Boolean start="false"/>
+    <ScalarVariable name="hinf_design" valueReference="60" description="H-infinity controller (with enable_hinf): nominal (resources/hinf.json, thesis 5-4-9), robust (resources/hinf_robust.json, 5-4-10), or a .json controller file of your own (absolute, or relative to the resources folder; format in fmu-controller/src/hinf)" causality="parameter" variability="fixed">
+      <String start="nominal"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="enable_ff" valueReference="61" description="feed-forward term (5-76)" causality="parameter" variability="fixed">
-      <Boolean start="true"/>
+    <ScalarVariable name="enable_hinf" valueReference="61" description="H-infinity term (the controller hinf_design names)" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="enable_pi" valueReference="62" description="coarse PI term (5-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="enable_ff" valueReference="62" description="feed-forward term (5-76)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="enable_fine" valueReference="63" description="fine-stage PI (7-2); off: zero leg forces" causality="parameter" variability="fixed">
+    <ScalarVariable name="enable_pi" valueReference="63" description="coarse PI term (5-1)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="enable_fine_ff" valueReference="64" description="fine-stage feed-forward of the plate&apos;s weight and acceleration (with enable_fine)" causality="parameter" variability="fixed">
+    <ScalarVariable name="enable_fine" valueReference="64" description="fine-stage PI (7-2); off: zero leg forces" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="kp_A" valueReference="65" description="coarse K_P (6-1) [N m per m of error]" causality="parameter" variability="fixed">
-      <Real start="500.0" unit="N"/>
+    <ScalarVariable name="enable_fine_ff" valueReference="65" description="fine-stage feed-forward of the plate&apos;s weight and acceleration (with enable_fine)" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="ki_A" valueReference="66" description="coarse K_I (6-1) [N m per m s of error]" causality="parameter" variability="fixed">
-      <Real start="2000.0" unit="1"/>
+    <ScalarVariable name="kp_A" valueReference="66" description="coarse K_P (6-1) [N m per m of error]" causality="parameter" variability="fixed">
+      <Real start="500.0" unit="N"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="integral_max_A" valueReference="67" description="anti-windup bound of |K_I int e| per axis" causality="parameter" variability="fixed">
-      <Real start="1000.0" unit="N.m"/>
+    <ScalarVariable name="ki_A" valueReference="67" description="coarse K_I (6-1) [N m per m s of error]" causality="parameter" variability="fixed">
+      <Real start="2000.0" unit="1"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="tau_pre_min" valueReference="68" description="least drum torque of the pre-tension (20 kN of tension)" causality="parameter" variability="fixed">
-      <Real start="2000.0" unit="N.m"/>
+    <ScalarVariable name="integral_max_A" valueReference="68" description="anti-windup bound of |K_I int e| per axis" causality="parameter" variability="fixed">
+      <Real start="1000.0" unit="N.m"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="tau_min" valueReference="69" description="lower limit of every torque command (no pushing cables)" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="N.m"/>
+    <ScalarVariable name="tau_pre_min" valueReference="69" description="least drum torque of the pre-tension (20 kN of tension)" causality="parameter" variability="fixed">
+      <Real start="2000.0" unit="N.m"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="tau_max" valueReference="70" description="upper limit of every torque command" causality="parameter" variability="fixed">
-      <Real start="20000.0" unit="N.m"/>
+    <ScalarVariable name="tau_min" valueReference="70" description="lower limit of every torque command (no pushing cables)" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="N.m"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="ff_lookahead" valueReference="71" description="feed-forward stiffness term at the drum angles predicted this far ahead (0: literal 5-76)" causality="parameter" variability="fixed">
-      <Real start="0.005" unit="s"/>
+    <ScalarVariable name="tau_max" valueReference="71" description="upper limit of every torque command" causality="parameter" variability="fixed">
+      <Real start="20000.0" unit="N.m"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="ff_stiffness_gain" valueReference="72" description="gain of the feed-forward&apos;s stiffness term (5-76), 0..1 (0: reference drum angles)" causality="parameter" variability="fixed">
-      <Real start="0.25" unit="1" min="0.0" max="1.0"/>
+    <ScalarVariable name="ff_lookahead" valueReference="72" description="feed-forward stiffness term at the drum angles predicted this far ahead (0: literal 5-76)" causality="parameter" variability="fixed">
+      <Real start="0.005" unit="s"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="kp_B_x" valueReference="73" description="fine K_P for x (8-1)" causality="parameter" variability="fixed">
-      <Real start="3500.0" unit="N/m"/>
+    <ScalarVariable name="ff_stiffness_gain" valueReference="73" description="gain of the feed-forward&apos;s stiffness term (5-76), 0..1 (0: reference drum angles)" causality="parameter" variability="fixed">
+      <Real start="0.25" unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="kp_B_y" valueReference="74" description="fine K_P for y (8-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kp_B_x" valueReference="74" description="fine K_P for x (8-1)" causality="parameter" variability="fixed">
       <Real start="3500.0" unit="N/m"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="kp_B_z" valueReference="75" description="fine K_P for z (8-1)" causality="parameter" variability="fixed">
-      <Real start="2500.0" unit="N/m"/>
+    <ScalarVariable name="kp_B_y" valueReference="75" description="fine K_P for y (8-1)" causality="parameter" variability="fixed">
+      <Real start="3500.0" unit="N/m"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="kp_B_alpha" valueReference="76" description="fine K_P for alpha (8-1)" causality="parameter" variability="fixed">
-      <Real start="2500.0" unit="N.m/rad"/>
+    <ScalarVariable name="kp_B_z" valueReference="76" description="fine K_P for z (8-1)" causality="parameter" variability="fixed">
+      <Real start="2500.0" unit="N/m"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="kp_B_beta" valueReference="77" description="fine K_P for beta (8-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kp_B_alpha" valueReference="77" description="fine K_P for alpha (8-1)" causality="parameter" variability="fixed">
       <Real start="2500.0" unit="N.m/rad"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="kp_B_zeta" valueReference="78" description="fine K_P for zeta (8-1)" causality="parameter" variability="fixed">
-      <Real start="1500.0" unit="N.m/rad"/>
+    <ScalarVariable name="kp_B_beta" valueReference="78" description="fine K_P for beta (8-1)" causality="parameter" variability="fixed">
+      <Real start="2500.0" unit="N.m/rad"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="ki_B_x" valueReference="79" description="fine K_I for x (8-1) [N per m s]" causality="parameter" variability="fixed">
-      <Real start="2500.0" unit="1"/>
+    <ScalarVariable name="kp_B_zeta" valueReference="79" description="fine K_P for zeta (8-1)" causality="parameter" variability="fixed">
+      <Real start="1500.0" unit="N.m/rad"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="ki_B_y" valueReference="80" description="fine K_I for y (8-1) [N per m s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_B_x" valueReference="80" description="fine K_I for x (8-1) [N per m s]" causality="parameter" variability="fixed">
       <Real start="2500.0" unit="1"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="ki_B_z" valueReference="81" description="fine K_I for z (8-1) [N per m s]" causality="parameter" variability="fixed">
-      <Real start="1500.0" unit="1"/>
+    <ScalarVariable name="ki_B_y" valueReference="81" description="fine K_I for y (8-1) [N per m s]" causality="parameter" variability="fixed">
+      <Real start="2500.0" unit="1"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="ki_B_alpha" valueReference="82" description="fine K_I for alpha (8-1) [N m per rad s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_B_z" valueReference="82" description="fine K_I for z (8-1) [N per m s]" causality="parameter" variability="fixed">
       <Real start="1500.0" unit="1"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="ki_B_beta" valueReference="83" description="fine K_I for beta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_B_alpha" valueReference="83" description="fine K_I for alpha (8-1) [N m per rad s]" causality="parameter" variability="fixed">
       <Real start="1500.0" unit="1"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="ki_B_zeta" valueReference="84" description="fine K_I for zeta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_B_beta" valueReference="84" description="fine K_I for beta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
       <Real start="1500.0" unit="1"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="kd_B_x" valueReference="85" description="fine K_D for x (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
-      <Real start="200.0" unit="N.s/m"/>
+    <ScalarVariable name="ki_B_zeta" valueReference="85" description="fine K_I for zeta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
+      <Real start="1500.0" unit="1"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="kd_B_y" valueReference="86" description="fine K_D for y (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kd_B_x" valueReference="86" description="fine K_D for x (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
       <Real start="200.0" unit="N.s/m"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="kd_B_z" valueReference="87" description="fine K_D for z (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kd_B_y" valueReference="87" description="fine K_D for y (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
       <Real start="200.0" unit="N.s/m"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="kd_B_alpha" valueReference="88" description="fine K_D for alpha (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
-      <Real start="1000.0" unit="N.m.s/rad"/>
+    <ScalarVariable name="kd_B_z" valueReference="88" description="fine K_D for z (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
+      <Real start="200.0" unit="N.s/m"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="kd_B_beta" valueReference="89" description="fine K_D for beta (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kd_B_alpha" valueReference="89" description="fine K_D for alpha (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
       <Real start="1000.0" unit="N.m.s/rad"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="kd_B_zeta" valueReference="90" description="fine K_D for zeta (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
-      <Real start="600.0" unit="N.m.s/rad"/>
+    <ScalarVariable name="kd_B_beta" valueReference="90" description="fine K_D for beta (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
+      <Real start="1000.0" unit="N.m.s/rad"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="m_ff_B" valueReference="91" description="mass of the fine feed-forward: the plate and the legs&apos; moving parts" causality="parameter" variability="fixed">
-      <Real start="5.8" unit="kg"/>
+    <ScalarVariable name="kd_B_zeta" valueReference="91" description="fine K_D for zeta (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
+      <Real start="600.0" unit="N.m.s/rad"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="integral_max_B" valueReference="92" description="anti-windup bound of |K_I int e| per plate coordinate [N or N m]" causality="parameter" variability="fixed">
-      <Real start="500.0" unit="1"/>
+    <ScalarVariable name="m_ff_B" valueReference="92" description="mass of the fine feed-forward: the plate and the legs&apos; moving parts" causality="parameter" variability="fixed">
+      <Real start="5.8" unit="kg"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="z_B_ref" valueReference="93" description="nozzle height the fine stage holds (plate B centre)" causality="parameter" variability="fixed">
-      <Real start="0.56" unit="m"/>
+    <ScalarVariable name="integral_max_B" valueReference="93" description="anti-windup bound of |K_I int e| per plate coordinate [N or N m]" causality="parameter" variability="fixed">
+      <Real start="500.0" unit="1"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="fine_pi_sampled" valueReference="94" description="fine PI (7-2) integrates the error its last leg forces were computed from: no one-step lag under a Gauss-Seidel master (the orchestrator&apos;s default), which sets the plants&apos; outputs at t + h before the controller&apos;s do_step(t); false: the error of do_step&apos;s inputs, as before (right under a Jacobi master such as libcosim&apos;s)" causality="parameter" variability="fixed">
-      <Boolean start="true"/>
+    <ScalarVariable name="z_B_ref" valueReference="94" description="nozzle height the fine stage holds (plate B centre)" causality="parameter" variability="fixed">
+      <Real start="0.56" unit="m"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="f_p_ff_B" valueReference="95" description="leg damping whose pull by the base&apos;s motion the fine feed-forward cancels (0: none; 50, the plant&apos;s f_p: all of it)" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="N.s/m"/>
+    <ScalarVariable name="fine_pi_sampled" valueReference="95" description="fine PI (7-2) integrates the error its last leg forces were computed from: no one-step lag under a Gauss-Seidel master (the orchestrator&apos;s default), which sets the plants&apos; outputs at t + h before the controller&apos;s do_step(t); false: the error of do_step&apos;s inputs, as before (right under a Jacobi master such as libcosim&apos;s)" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="fine_ff_dynamics" valueReference="96" description="fine feed-forward (with enable_fine_ff) from the fine plant&apos;s inverse dynamics (3-65) along the reference (false: m_ff_B (a_ref, g) of the plate&apos;s weight and acceleration)" causality="parameter" variability="fixed">
+    <ScalarVariable name="f_p_ff_B" valueReference="96" description="leg damping whose pull by the base&apos;s motion the fine feed-forward cancels (0: none; 50, the plant&apos;s f_p: all of it)" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="N.s/m"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="fine_ff_dynamics" valueReference="97" description="fine feed-forward (with enable_fine_ff) from the fine plant&apos;s inverse dynamics (3-65) along the reference (false: m_ff_B (a_ref, g) of the plate&apos;s weight and acceleration)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
   </ModelVariables>

@@ -32,7 +32,12 @@ fn one_state() -> Value {
 
 /// A controller instance with only the H-infinity term on, reading `file` from its resources.
 fn with_file(dir: &Path, file: &str) -> Fmu<Controller> {
-    std::fs::write(dir.join("hinf.json"), file).expect("writable temp folder");
+    with_named_file(dir, "hinf.json", file)
+}
+
+/// The same, with the file under `name` in the resources folder `dir`.
+fn with_named_file(dir: &Path, name: &str, file: &str) -> Fmu<Controller> {
+    std::fs::write(dir.join(name), file).expect("writable temp folder");
     let mut c = Fmu::<Controller>::new(Some(dir.to_path_buf()));
     for (name, on) in [
         ("enable_hinf", true),
@@ -73,6 +78,40 @@ fn a_one_state_controller_runs_as_its_equations_say() {
     let e2 = c.get("x_ref") + 0.01;
     assert!((c.get("tau_hinf_4") + (0.5 * e0 + e1)).abs() < 1e-14);
     assert!((c.get("tau_hinf_1") - (0.5 * e0 + e1 + 10.0 * e2)).abs() < 1e-14);
+}
+
+#[test]
+fn hinf_design_selects_the_robust_file_a_users_file_or_is_refused() {
+    // `robust` reads hinf_robust.json and nothing else: hinf.json is absent.
+    let dir = tempfile::tempdir().expect("temporary folder");
+    let mut c = with_named_file(dir.path(), "hinf_robust.json", &one_state().to_string());
+    assert_eq!(c.initialize(), Status::Error, "nominal is the default");
+    assert!(c.log.text().contains("hinf.json does not exist"));
+    let mut c = with_named_file(dir.path(), "hinf_robust.json", &one_state().to_string());
+    assert_eq!(c.set_string("hinf_design", "robust"), Status::Ok);
+    assert_eq!(c.initialize(), Status::Ok, "{}", c.log.text());
+    assert!(c.log.text().contains("'robust' of order 1"));
+    // A user's file by absolute path needs no resources folder.
+    let mine = dir.path().join("mine.json");
+    std::fs::write(&mine, one_state().to_string()).expect("writable");
+    let mut c = Fmu::<Controller>::new(None);
+    for (name, on) in [("enable_hinf", true), ("enable_fine", false)] {
+        assert_eq!(c.set_bool(name, on), Status::Ok);
+    }
+    let shown = mine.display().to_string();
+    assert_eq!(c.set_string("hinf_design", &shown), Status::Ok);
+    assert_eq!(c.initialize(), Status::Ok, "{}", c.log.text());
+    // Anything else is refused, naming the parameter.
+    let mut c = with_file(dir.path(), &one_state().to_string());
+    assert_eq!(c.set_string("hinf_design", "robustest"), Status::Ok);
+    assert_eq!(c.initialize(), Status::Error);
+    assert!(
+        c.log
+            .text()
+            .contains("parameter hinf_design: 'robustest' is neither nominal, robust"),
+        "{}",
+        c.log.text()
+    );
 }
 
 #[test]
@@ -127,7 +166,9 @@ fn malformed_files_are_refused_with_the_rule_they_break() {
         assert_eq!(c.initialize(), Status::Error, "{pointer}");
         let log = c.log.text();
         assert!(
-            log.contains("parameter enable_hinf: hinf.json: ") && log.contains(message),
+            log.contains("parameter hinf_design: ")
+                && log.contains("hinf.json: ")
+                && log.contains(message),
             "{pointer}: {log}"
         );
     }

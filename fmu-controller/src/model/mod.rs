@@ -222,10 +222,12 @@ impl Model for Controller {
         self.coarse_pi = checked.coarse_pi;
         self.fine_pi = checked.fine_pi;
         self.hinf = if self.settings.hinf {
-            let k = hinf::load(cx.resources())
-                .map_err(|e| ModelError::invalid_parameter("enable_hinf", e))?;
+            let bad = |e| ModelError::invalid_parameter("hinf_design", e);
+            let choice: hinf::Choice = v.string(p.hinf_design).parse().map_err(bad)?;
+            let k = hinf::load(&choice, cx.resources()).map_err(bad)?;
             cx.info(format_args!(
-                "controller: H-infinity controller of order {} (gamma {}) loaded",
+                "controller: H-infinity controller '{}' of order {} (gamma {}) loaded",
+                v.string(p.hinf_design),
                 k.order(),
                 k.gamma()
             ));

@@ -22,6 +22,8 @@ pub struct Params {
     pub trajectory: StrRef,
     /// `speed`.
     pub speed: RealRef,
+    /// `hinf_design`.
+    pub hinf_design: StrRef,
     /// enable_hinf, enable_ff, enable_pi, enable_fine, enable_fine_ff.
     pub enable: [BoolRef; 5],
     /// kp_A, ki_A, integral_max_A.
@@ -61,11 +63,18 @@ pub fn declare_params(d: &mut Declare, nominal: &Nominal) -> Params {
     );
     let speed = d.parameter_real("speed", "m/s", 0.1, "printing speed along the track");
     d.set_range(speed, MIN_SPEED, MAX_SPEED);
+    let hinf_design = d.parameter_string(
+        "hinf_design",
+        "nominal",
+        "H-infinity controller (with enable_hinf): nominal (resources/hinf.json, thesis 5-4-9), \
+         robust (resources/hinf_robust.json, 5-4-10), or a .json controller file of your own \
+         (absolute, or relative to the resources folder; format in fmu-controller/src/hinf)",
+    );
     let enable = [
         (
             "enable_hinf",
             false,
-            "H-infinity term (needs resources/hinf.json)",
+            "H-infinity term (the controller hinf_design names)",
         ),
         ("enable_ff", true, "feed-forward term (5-76)"),
         ("enable_pi", true, "coarse PI term (5-1)"),
@@ -185,6 +194,7 @@ pub fn declare_params(d: &mut Declare, nominal: &Nominal) -> Params {
     Params {
         trajectory,
         speed,
+        hinf_design,
         enable,
         coarse_pi,
         torque,
