@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{71ab91dd-5e74-104c-7183-79ea80eafbbf}" description="Controller of the dual-stage 3D concrete printer: reference tracks, pre-tension, H-infinity, feed-forward and PI for the cable-driven coarse stage, task-space PI for the Stewart-Gough fine stage" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{1013fe35-fe94-6958-fc74-185771c690e3}" description="Controller of the dual-stage 3D concrete printer: reference tracks, pre-tension, H-infinity, feed-forward and PI for the cable-driven coarse stage, task-space PI for the Stewart-Gough fine stage" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1"><BaseUnit/></Unit>
@@ -81,380 +81,440 @@
       <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="F_wind_x" valueReference="14" description="measured wind force x on the unit (feed-forward; 0 if unconnected)" causality="input" variability="continuous">
+    <ScalarVariable name="tension_1" valueReference="14" description="cable 1 tension at the drum, a load cell (identifies anchor 1; 0 if unconnected)" causality="input" variability="continuous">
       <Real start="0.0" unit="N"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="F_wind_y" valueReference="15" description="measured wind force y on the unit (feed-forward; 0 if unconnected)" causality="input" variability="continuous">
+    <ScalarVariable name="tension_2" valueReference="15" description="cable 2 tension at the drum, a load cell (identifies anchor 2; 0 if unconnected)" causality="input" variability="continuous">
       <Real start="0.0" unit="N"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="x_B" valueReference="16" description="plate B centre x (global frame): the nozzle" causality="input" variability="continuous">
-      <Real start="0.0" unit="m"/>
+    <ScalarVariable name="tension_3" valueReference="16" description="cable 3 tension at the drum, a load cell (identifies anchor 3; 0 if unconnected)" causality="input" variability="continuous">
+      <Real start="0.0" unit="N"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="y_B" valueReference="17" description="plate B centre y" causality="input" variability="continuous">
-      <Real start="0.0" unit="m"/>
+    <ScalarVariable name="tension_4" valueReference="17" description="cable 4 tension at the drum, a load cell (identifies anchor 4; 0 if unconnected)" causality="input" variability="continuous">
+      <Real start="0.0" unit="N"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="z_B" valueReference="18" description="plate B centre z" causality="input" variability="continuous">
-      <Real start="0.56" unit="m"/>
+    <ScalarVariable name="F_wind_x" valueReference="18" description="measured wind force x on the unit (feed-forward; 0 if unconnected)" causality="input" variability="continuous">
+      <Real start="0.0" unit="N"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="alpha_B" valueReference="19" description="plate B angle about X_B, Q_B = Qz(zeta) Qy(beta) Qx(alpha) (3-41)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+    <ScalarVariable name="F_wind_y" valueReference="19" description="measured wind force y on the unit (feed-forward; 0 if unconnected)" causality="input" variability="continuous">
+      <Real start="0.0" unit="N"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="beta_B" valueReference="20" description="plate B angle about Y_B" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+    <ScalarVariable name="x_B" valueReference="20" description="plate B centre x (global frame): the nozzle" causality="input" variability="continuous">
+      <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="zeta_B" valueReference="21" description="plate B angle about Z_B" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+    <ScalarVariable name="y_B" valueReference="21" description="plate B centre y" causality="input" variability="continuous">
+      <Real start="0.0" unit="m"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="vx_B" valueReference="22" description="plate B velocity x" causality="input" variability="continuous">
-      <Real start="0.0" unit="m/s"/>
+    <ScalarVariable name="z_B" valueReference="22" description="plate B centre z" causality="input" variability="continuous">
+      <Real start="0.56" unit="m"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="vy_B" valueReference="23" description="plate B velocity y" causality="input" variability="continuous">
-      <Real start="0.0" unit="m/s"/>
+    <ScalarVariable name="alpha_B" valueReference="23" description="plate B angle about X_B, Q_B = Qz(zeta) Qy(beta) Qx(alpha) (3-41)" causality="input" variability="continuous">
+      <Real start="0.0" unit="rad"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="vz_B" valueReference="24" description="plate B velocity z" causality="input" variability="continuous">
-      <Real start="0.0" unit="m/s"/>
+    <ScalarVariable name="beta_B" valueReference="24" description="plate B angle about Y_B" causality="input" variability="continuous">
+      <Real start="0.0" unit="rad"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="dalpha_B" valueReference="25" description="rate of alpha_B" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad/s"/>
+    <ScalarVariable name="zeta_B" valueReference="25" description="plate B angle about Z_B" causality="input" variability="continuous">
+      <Real start="0.0" unit="rad"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="dbeta_B" valueReference="26" description="rate of beta_B" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad/s"/>
+    <ScalarVariable name="vx_B" valueReference="26" description="plate B velocity x" causality="input" variability="continuous">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="dzeta_B" valueReference="27" description="rate of zeta_B" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad/s"/>
+    <ScalarVariable name="vy_B" valueReference="27" description="plate B velocity y" causality="input" variability="continuous">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="tau_1" valueReference="28" description="drum 1 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="vz_B" valueReference="28" description="plate B velocity z" causality="input" variability="continuous">
+      <Real start="0.0" unit="m/s"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="tau_2" valueReference="29" description="drum 2 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="dalpha_B" valueReference="29" description="rate of alpha_B" causality="input" variability="continuous">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="tau_3" valueReference="30" description="drum 3 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="dbeta_B" valueReference="30" description="rate of beta_B" causality="input" variability="continuous">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="tau_4" valueReference="31" description="drum 4 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="dzeta_B" valueReference="31" description="rate of zeta_B" causality="input" variability="continuous">
+      <Real start="0.0" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="f_1" valueReference="32" description="leg 1 force command (7-2), positive extends it" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="tau_1" valueReference="32" description="drum 1 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="f_2" valueReference="33" description="leg 2 force command (7-2), positive extends it" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="tau_2" valueReference="33" description="drum 2 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="f_3" valueReference="34" description="leg 3 force command (7-2), positive extends it" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="tau_3" valueReference="34" description="drum 3 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="f_4" valueReference="35" description="leg 4 force command (7-2), positive extends it" causality="output" variability="continuous">
-      <Real unit="N"/>
+    <ScalarVariable name="tau_4" valueReference="35" description="drum 4 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="f_5" valueReference="36" description="leg 5 force command (7-2), positive extends it" causality="output" variability="continuous">
+    <ScalarVariable name="f_1" valueReference="36" description="leg 1 force command (7-2), positive extends it" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="f_6" valueReference="37" description="leg 6 force command (7-2), positive extends it" causality="output" variability="continuous">
+    <ScalarVariable name="f_2" valueReference="37" description="leg 2 force command (7-2), positive extends it" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="x_ref" valueReference="38" description="reference track x (4-6)" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="f_3" valueReference="38" description="leg 3 force command (7-2), positive extends it" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="y_ref" valueReference="39" description="reference track y (4-6)" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="f_4" valueReference="39" description="leg 4 force command (7-2), positive extends it" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="e_A" valueReference="40" description="coarse error norm |(x_A - x_ref, y_A - y_ref)|" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="f_5" valueReference="40" description="leg 5 force command (7-2), positive extends it" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="e_B" valueReference="41" description="nozzle error norm |(x_B - x_ref, y_B - y_ref)|" causality="output" variability="continuous">
-      <Real unit="m"/>
+    <ScalarVariable name="f_6" valueReference="41" description="leg 6 force command (7-2), positive extends it" causality="output" variability="continuous">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="tau_pre_1" valueReference="42" description="drum 1 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="x_ref" valueReference="42" description="reference track x (4-6)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="tau_pre_2" valueReference="43" description="drum 2 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="y_ref" valueReference="43" description="reference track y (4-6)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="tau_pre_3" valueReference="44" description="drum 3 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="e_A" valueReference="44" description="coarse error norm |(x_A - x_ref, y_A - y_ref)|" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="tau_pre_4" valueReference="45" description="drum 4 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
-      <Real unit="N.m"/>
+    <ScalarVariable name="e_B" valueReference="45" description="nozzle error norm |(x_B - x_ref, y_B - y_ref)|" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="tau_ff_1" valueReference="46" description="drum 1 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_pre_1" valueReference="46" description="drum 1 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="tau_ff_2" valueReference="47" description="drum 2 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_pre_2" valueReference="47" description="drum 2 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="tau_ff_3" valueReference="48" description="drum 3 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_pre_3" valueReference="48" description="drum 3 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="tau_ff_4" valueReference="49" description="drum 4 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_pre_4" valueReference="49" description="drum 4 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="tau_pi_1" valueReference="50" description="drum 1 torque: the PI (5-1) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_ff_1" valueReference="50" description="drum 1 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="tau_pi_2" valueReference="51" description="drum 2 torque: the PI (5-1) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_ff_2" valueReference="51" description="drum 2 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="tau_pi_3" valueReference="52" description="drum 3 torque: the PI (5-1) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_ff_3" valueReference="52" description="drum 3 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="tau_pi_4" valueReference="53" description="drum 4 torque: the PI (5-1) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_ff_4" valueReference="53" description="drum 4 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="tau_hinf_1" valueReference="54" description="drum 1 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_pi_1" valueReference="54" description="drum 1 torque: the PI (5-1) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="tau_hinf_2" valueReference="55" description="drum 2 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_pi_2" valueReference="55" description="drum 2 torque: the PI (5-1) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="tau_hinf_3" valueReference="56" description="drum 3 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_pi_3" valueReference="56" description="drum 3 torque: the PI (5-1) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="tau_hinf_4" valueReference="57" description="drum 4 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_pi_4" valueReference="57" description="drum 4 torque: the PI (5-1) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="trajectory" valueReference="58" description="reference track (4-6): spiral, circle, square or full_story" causality="parameter" variability="fixed">
-      <String start="spiral"/>
+    <ScalarVariable name="tau_hinf_1" valueReference="58" description="drum 1 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="speed" valueReference="59" description="printing speed along the track" causality="parameter" variability="fixed">
-      <Real start="0.1" unit="m/s" min="0.05" max="0.5"/>
+    <ScalarVariable name="tau_hinf_2" valueReference="59" description="drum 2 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="hinf_design" valueReference="60" description="H-infinity controller (with enable_hinf): nominal (resources/hinf.json, thesis 5-4-9), robust (resources/hinf_robust.json, 5-4-10), or a .json controller file of your own (absolute, or relative to the resources folder; format in fmu-controller/src/hinf)" causality="parameter" variability="fixed">
-      <String start="nominal"/>
+    <ScalarVariable name="tau_hinf_3" valueReference="60" description="drum 3 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="enable_hinf" valueReference="61" description="H-infinity term (the controller hinf_design names)" causality="parameter" variability="fixed">
-      <Boolean start="false"/>
+    <ScalarVariable name="tau_hinf_4" valueReference="61" description="drum 4 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
+      <Real unit="N.m"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="enable_ff" valueReference="62" description="feed-forward term (5-76)" causality="parameter" variability="fixed">
-      <Boolean start="true"/>
+    <ScalarVariable name="anchor_dx_hat_1" valueReference="62" description="identified offset x of anchor 1 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="enable_pi" valueReference="63" description="coarse PI term (5-1)" causality="parameter" variability="fixed">
-      <Boolean start="true"/>
+    <ScalarVariable name="anchor_dy_hat_1" valueReference="63" description="identified offset y of anchor 1 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="enable_fine" valueReference="64" description="fine-stage PI (7-2); off: zero leg forces" causality="parameter" variability="fixed">
-      <Boolean start="true"/>
+    <ScalarVariable name="anchor_dx_hat_2" valueReference="64" description="identified offset x of anchor 2 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="enable_fine_ff" valueReference="65" description="fine-stage feed-forward of the plate&apos;s weight and acceleration (with enable_fine)" causality="parameter" variability="fixed">
-      <Boolean start="true"/>
+    <ScalarVariable name="anchor_dy_hat_2" valueReference="65" description="identified offset y of anchor 2 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="kp_A" valueReference="66" description="coarse K_P (6-1) [N m per m of error]" causality="parameter" variability="fixed">
-      <Real start="500.0" unit="N"/>
+    <ScalarVariable name="anchor_dx_hat_3" valueReference="66" description="identified offset x of anchor 3 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="ki_A" valueReference="67" description="coarse K_I (6-1) [N m per m s of error]" causality="parameter" variability="fixed">
-      <Real start="2000.0" unit="1"/>
+    <ScalarVariable name="anchor_dy_hat_3" valueReference="67" description="identified offset y of anchor 3 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="integral_max_A" valueReference="68" description="anti-windup bound of |K_I int e| per axis" causality="parameter" variability="fixed">
-      <Real start="1000.0" unit="N.m"/>
+    <ScalarVariable name="anchor_dx_hat_4" valueReference="68" description="identified offset x of anchor 4 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="tau_pre_min" valueReference="69" description="least drum torque of the pre-tension (20 kN of tension)" causality="parameter" variability="fixed">
-      <Real start="2000.0" unit="N.m"/>
+    <ScalarVariable name="anchor_dy_hat_4" valueReference="69" description="identified offset y of anchor 4 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
+      <Real unit="m"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="tau_min" valueReference="70" description="lower limit of every torque command (no pushing cables)" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="N.m"/>
+    <ScalarVariable name="trajectory" valueReference="70" description="reference track (4-6): spiral, circle, square or full_story" causality="parameter" variability="fixed">
+      <String start="spiral"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="tau_max" valueReference="71" description="upper limit of every torque command" causality="parameter" variability="fixed">
-      <Real start="20000.0" unit="N.m"/>
+    <ScalarVariable name="speed" valueReference="71" description="printing speed along the track" causality="parameter" variability="fixed">
+      <Real start="0.1" unit="m/s" min="0.05" max="0.5"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="ff_lookahead" valueReference="72" description="feed-forward stiffness term at the drum angles predicted this far ahead (0: literal 5-76)" causality="parameter" variability="fixed">
-      <Real start="0.005" unit="s"/>
+    <ScalarVariable name="hinf_design" valueReference="72" description="H-infinity controller (with enable_hinf): nominal (resources/hinf.json, thesis 5-4-9), robust (resources/hinf_robust.json, 5-4-10), or a .json controller file of your own (absolute, or relative to the resources folder; format in fmu-controller/src/hinf)" causality="parameter" variability="fixed">
+      <String start="nominal"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="ff_stiffness_gain" valueReference="73" description="gain of the feed-forward&apos;s stiffness term (5-76), 0..1 (0: reference drum angles)" causality="parameter" variability="fixed">
-      <Real start="0.25" unit="1" min="0.0" max="1.0"/>
+    <ScalarVariable name="enable_hinf" valueReference="73" description="H-infinity term (the controller hinf_design names)" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="kp_B_x" valueReference="74" description="fine K_P for x (8-1)" causality="parameter" variability="fixed">
-      <Real start="3500.0" unit="N/m"/>
+    <ScalarVariable name="enable_ff" valueReference="74" description="feed-forward term (5-76)" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="kp_B_y" valueReference="75" description="fine K_P for y (8-1)" causality="parameter" variability="fixed">
-      <Real start="3500.0" unit="N/m"/>
+    <ScalarVariable name="enable_pi" valueReference="75" description="coarse PI term (5-1)" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="kp_B_z" valueReference="76" description="fine K_P for z (8-1)" causality="parameter" variability="fixed">
-      <Real start="2500.0" unit="N/m"/>
+    <ScalarVariable name="enable_fine" valueReference="76" description="fine-stage PI (7-2); off: zero leg forces" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="kp_B_alpha" valueReference="77" description="fine K_P for alpha (8-1)" causality="parameter" variability="fixed">
-      <Real start="2500.0" unit="N.m/rad"/>
+    <ScalarVariable name="enable_fine_ff" valueReference="77" description="fine-stage feed-forward of the plate&apos;s weight and acceleration (with enable_fine)" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="kp_B_beta" valueReference="78" description="fine K_P for beta (8-1)" causality="parameter" variability="fixed">
-      <Real start="2500.0" unit="N.m/rad"/>
+    <ScalarVariable name="kp_A" valueReference="78" description="coarse K_P (6-1) [N m per m of error]" causality="parameter" variability="fixed">
+      <Real start="500.0" unit="N"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="kp_B_zeta" valueReference="79" description="fine K_P for zeta (8-1)" causality="parameter" variability="fixed">
-      <Real start="1500.0" unit="N.m/rad"/>
+    <ScalarVariable name="ki_A" valueReference="79" description="coarse K_I (6-1) [N m per m s of error]" causality="parameter" variability="fixed">
+      <Real start="2000.0" unit="1"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="ki_B_x" valueReference="80" description="fine K_I for x (8-1) [N per m s]" causality="parameter" variability="fixed">
-      <Real start="2500.0" unit="1"/>
+    <ScalarVariable name="integral_max_A" valueReference="80" description="anti-windup bound of |K_I int e| per axis" causality="parameter" variability="fixed">
+      <Real start="1000.0" unit="N.m"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="ki_B_y" valueReference="81" description="fine K_I for y (8-1) [N per m s]" causality="parameter" variability="fixed">
-      <Real start="2500.0" unit="1"/>
+    <ScalarVariable name="tau_pre_min" valueReference="81" description="least drum torque of the pre-tension (20 kN of tension)" causality="parameter" variability="fixed">
+      <Real start="2000.0" unit="N.m"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="ki_B_z" valueReference="82" description="fine K_I for z (8-1) [N per m s]" causality="parameter" variability="fixed">
-      <Real start="1500.0" unit="1"/>
+    <ScalarVariable name="tau_min" valueReference="82" description="lower limit of every torque command (no pushing cables)" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="N.m"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="ki_B_alpha" valueReference="83" description="fine K_I for alpha (8-1) [N m per rad s]" causality="parameter" variability="fixed">
-      <Real start="1500.0" unit="1"/>
+    <ScalarVariable name="tau_max" valueReference="83" description="upper limit of every torque command" causality="parameter" variability="fixed">
+      <Real start="20000.0" unit="N.m"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="ki_B_beta" valueReference="84" description="fine K_I for beta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
-      <Real start="1500.0" unit="1"/>
+    <ScalarVariable name="ff_lookahead" valueReference="84" description="feed-forward stiffness term at the drum angles predicted this far ahead (0: literal 5-76)" causality="parameter" variability="fixed">
+      <Real start="0.005" unit="s"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="ki_B_zeta" valueReference="85" description="fine K_I for zeta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
-      <Real start="1500.0" unit="1"/>
+    <ScalarVariable name="ff_stiffness_gain" valueReference="85" description="gain of the feed-forward&apos;s stiffness term (5-76), 0..1 (0: reference drum angles)" causality="parameter" variability="fixed">
+      <Real start="0.25" unit="1" min="0.0" max="1.0"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="kd_B_x" valueReference="86" description="fine K_D for x (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
-      <Real start="200.0" unit="N.s/m"/>
+    <ScalarVariable name="kp_B_x" valueReference="86" description="fine K_P for x (8-1)" causality="parameter" variability="fixed">
+      <Real start="3500.0" unit="N/m"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="kd_B_y" valueReference="87" description="fine K_D for y (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
-      <Real start="200.0" unit="N.s/m"/>
+    <ScalarVariable name="kp_B_y" valueReference="87" description="fine K_P for y (8-1)" causality="parameter" variability="fixed">
+      <Real start="3500.0" unit="N/m"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="kd_B_z" valueReference="88" description="fine K_D for z (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
-      <Real start="200.0" unit="N.s/m"/>
+    <ScalarVariable name="kp_B_z" valueReference="88" description="fine K_P for z (8-1)" causality="parameter" variability="fixed">
+      <Real start="2500.0" unit="N/m"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="kd_B_alpha" valueReference="89" description="fine K_D for alpha (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
-      <Real start="1000.0" unit="N.m.s/rad"/>
+    <ScalarVariable name="kp_B_alpha" valueReference="89" description="fine K_P for alpha (8-1)" causality="parameter" variability="fixed">
+      <Real start="2500.0" unit="N.m/rad"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="kd_B_beta" valueReference="90" description="fine K_D for beta (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
-      <Real start="1000.0" unit="N.m.s/rad"/>
+    <ScalarVariable name="kp_B_beta" valueReference="90" description="fine K_P for beta (8-1)" causality="parameter" variability="fixed">
+      <Real start="2500.0" unit="N.m/rad"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="kd_B_zeta" valueReference="91" description="fine K_D for zeta (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
-      <Real start="600.0" unit="N.m.s/rad"/>
+    <ScalarVariable name="kp_B_zeta" valueReference="91" description="fine K_P for zeta (8-1)" causality="parameter" variability="fixed">
+      <Real start="1500.0" unit="N.m/rad"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="m_ff_B" valueReference="92" description="mass of the fine feed-forward: the plate and the legs&apos; moving parts" causality="parameter" variability="fixed">
-      <Real start="5.8" unit="kg"/>
+    <ScalarVariable name="ki_B_x" valueReference="92" description="fine K_I for x (8-1) [N per m s]" causality="parameter" variability="fixed">
+      <Real start="2500.0" unit="1"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="integral_max_B" valueReference="93" description="anti-windup bound of |K_I int e| per plate coordinate [N or N m]" causality="parameter" variability="fixed">
-      <Real start="500.0" unit="1"/>
+    <ScalarVariable name="ki_B_y" valueReference="93" description="fine K_I for y (8-1) [N per m s]" causality="parameter" variability="fixed">
+      <Real start="2500.0" unit="1"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="z_B_ref" valueReference="94" description="nozzle height the fine stage holds (plate B centre)" causality="parameter" variability="fixed">
-      <Real start="0.56" unit="m"/>
+    <ScalarVariable name="ki_B_z" valueReference="94" description="fine K_I for z (8-1) [N per m s]" causality="parameter" variability="fixed">
+      <Real start="1500.0" unit="1"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="fine_pi_sampled" valueReference="95" description="fine PI (7-2) integrates the error its last leg forces were computed from: no one-step lag under a Gauss-Seidel master (the orchestrator&apos;s default), which sets the plants&apos; outputs at t + h before the controller&apos;s do_step(t); false: the error of do_step&apos;s inputs, as before (right under a Jacobi master such as libcosim&apos;s)" causality="parameter" variability="fixed">
-      <Boolean start="true"/>
+    <ScalarVariable name="ki_B_alpha" valueReference="95" description="fine K_I for alpha (8-1) [N m per rad s]" causality="parameter" variability="fixed">
+      <Real start="1500.0" unit="1"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="f_p_ff_B" valueReference="96" description="leg damping whose pull by the base&apos;s motion the fine feed-forward cancels (0: none; 50, the plant&apos;s f_p: all of it)" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="N.s/m"/>
+    <ScalarVariable name="ki_B_beta" valueReference="96" description="fine K_I for beta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
+      <Real start="1500.0" unit="1"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="fine_ff_dynamics" valueReference="97" description="fine feed-forward (with enable_fine_ff) from the fine plant&apos;s inverse dynamics (3-65) along the reference (false: m_ff_B (a_ref, g) of the plate&apos;s weight and acceleration)" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_B_zeta" valueReference="97" description="fine K_I for zeta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
+      <Real start="1500.0" unit="1"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="kd_B_x" valueReference="98" description="fine K_D for x (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
+      <Real start="200.0" unit="N.s/m"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="kd_B_y" valueReference="99" description="fine K_D for y (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
+      <Real start="200.0" unit="N.s/m"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="kd_B_z" valueReference="100" description="fine K_D for z (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
+      <Real start="200.0" unit="N.s/m"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="kd_B_alpha" valueReference="101" description="fine K_D for alpha (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
+      <Real start="1000.0" unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="kd_B_beta" valueReference="102" description="fine K_D for beta (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
+      <Real start="1000.0" unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="kd_B_zeta" valueReference="103" description="fine K_D for zeta (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
+      <Real start="600.0" unit="N.m.s/rad"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="m_ff_B" valueReference="104" description="mass of the fine feed-forward: the plate and the legs&apos; moving parts" causality="parameter" variability="fixed">
+      <Real start="5.8" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="integral_max_B" valueReference="105" description="anti-windup bound of |K_I int e| per plate coordinate [N or N m]" causality="parameter" variability="fixed">
+      <Real start="500.0" unit="1"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="z_B_ref" valueReference="106" description="nozzle height the fine stage holds (plate B centre)" causality="parameter" variability="fixed">
+      <Real start="0.56" unit="m"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="fine_pi_sampled" valueReference="107" description="fine PI (7-2) integrates the error its last leg forces were computed from: no one-step lag under a Gauss-Seidel master (the orchestrator&apos;s default), which sets the plants&apos; outputs at t + h before the controller&apos;s do_step(t); false: the error of do_step&apos;s inputs, as before (right under a Jacobi master such as libcosim&apos;s)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="f_p_ff_B" valueReference="108" description="leg damping whose pull by the base&apos;s motion the fine feed-forward cancels (0: none; 50, the plant&apos;s f_p: all of it)" causality="parameter" variability="fixed">
+      <Real start="0.0" unit="N.s/m"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="fine_ff_dynamics" valueReference="109" description="fine feed-forward (with enable_fine_ff) from the fine plant&apos;s inverse dynamics (3-65) along the reference (false: m_ff_B (a_ref, g) of the plate&apos;s weight and acceleration)" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="identify_anchors" valueReference="110" description="identify the anchor positions online from the drums (their torques and angles) and the measured pose, and run pre-tension, feed-forward and PI on the identified geometry (false: the nominal anchors, as the thesis&apos;s controller)" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="anchor_prior_sd" valueReference="111" description="standard deviation per axis of the anchors&apos; misalignment the identification starts from (the set-up&apos;s tolerance)" causality="parameter" variability="fixed">
+      <Real start="0.5" unit="m"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 17 18 19 20 21 22 23 24 25 26 27 28"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 17 18 19 20 21 22 23 24 25 26 27 28"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 17 18 19 20 21 22 23 24 25 26 27 28"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 17 18 19 20 21 22 23 24 25 26 27 28"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 17 18 19 20 21 22 23 24 25 26 27 28"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 17 18 19 20 21 22 23 24 25 26 27 28"/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies="1 2"/>
-      <Unknown index="42" dependencies="17 18"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 19 20"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 19 20"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 19 20"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 19 20"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 21 22 23 24 25 26 27 28 29 30 31 32"/>
       <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies="7 8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="48" dependencies="7 8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="49" dependencies="7 8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="50" dependencies="7 8 9 10 11 12 13 14 15 16"/>
-      <Unknown index="51" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="52" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="53" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="55" dependencies="1 2"/>
-      <Unknown index="56" dependencies="1 2"/>
-      <Unknown index="57" dependencies="1 2"/>
-      <Unknown index="58" dependencies="1 2"/>
+      <Unknown index="45" dependencies="1 2"/>
+      <Unknown index="46" dependencies="21 22"/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies="7 8 9 10 11 12 13 14 19 20"/>
+      <Unknown index="52" dependencies="7 8 9 10 11 12 13 14 19 20"/>
+      <Unknown index="53" dependencies="7 8 9 10 11 12 13 14 19 20"/>
+      <Unknown index="54" dependencies="7 8 9 10 11 12 13 14 19 20"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="59" dependencies="1 2"/>
+      <Unknown index="60" dependencies="1 2"/>
+      <Unknown index="61" dependencies="1 2"/>
+      <Unknown index="62" dependencies="1 2"/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
       <Unknown index="33"/>
       <Unknown index="34"/>
       <Unknown index="35"/>
@@ -481,6 +541,18 @@
       <Unknown index="56"/>
       <Unknown index="57"/>
       <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

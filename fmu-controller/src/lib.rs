@@ -5,6 +5,7 @@
 //! - [`trajectory`]: the four printing tracks of thesis 4-6 (SPEC 4), sampled at any instant
 //!   with exact position, velocity and acceleration;
 //! - [`nominal`]: the plant as the controller knows it (nominal geometry, SPEC 2.5);
+//! - [`anchors`]: the online identification of the anchors (the answer to misalignment);
 //! - [`pretension`]: the tension distribution (4-3)-(4-9) that keeps every cable taut;
 //! - [`feedforward`]: the semi feed-forward (5-72)-(5-76);
 //! - [`pi`]: the task-space PI with anti-windup of (5-1) and (7-2);
@@ -15,6 +16,7 @@
 //! - [`Controller`]: the FMI model with SPEC 7's variable names, exported by
 //!   `fmu-controller-export` as `Controller.fmu`.
 
+pub mod anchors;
 pub mod feedforward;
 pub mod fine;
 pub mod hinf;

@@ -128,7 +128,7 @@ fn enable_hinf_without_a_controller_file_is_refused() {
     let log = c.log.text();
     assert!(
         log.contains(
-            "parameter enable_hinf: enable_hinf = true, but there is no H-infinity controller"
+            "parameter hinf_design: enable_hinf = true, but there is no H-infinity controller"
         ),
         "{log}"
     );

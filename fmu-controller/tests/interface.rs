@@ -33,6 +33,10 @@ fn spec_7_names_have_their_causality_and_unit() {
     for n in ["x_ref", "y_ref", "e_A", "e_B"] {
         outputs.push((n.to_owned(), "m"));
     }
+    for axis in ["dx", "dy"] {
+        let identified = indexed(&format!("anchor_{axis}_hat"), 4);
+        outputs.extend(identified.into_iter().map(|n| (n, "m")));
+    }
     for (name, unit) in &outputs {
         let v = find(vars, name);
         assert_eq!(
@@ -50,6 +54,7 @@ fn spec_7_names_have_their_causality_and_unit() {
     inputs.extend(indexed("phi_m", 4).into_iter().map(|n| (n, "rad")));
     inputs.extend(indexed("omega_m", 4).into_iter().map(|n| (n, "rad/s")));
     inputs.extend(["F_wind_x", "F_wind_y"].map(|n| (n.to_owned(), "N")));
+    inputs.extend(indexed("tension", 4).into_iter().map(|n| (n, "N")));
     for (name, unit) in &inputs {
         let v = find(vars, name);
         assert_eq!(
@@ -161,7 +166,11 @@ fn every_coarse_input_is_a_coarse_plant_output_and_the_fmus_close_the_loop_by_na
             (plant.vr(&v.name), vr as u32)
         })
         .collect();
-    assert_eq!(wires.len(), 16, "pose, drum angles and rates, wind force");
+    assert_eq!(
+        wires.len(),
+        20,
+        "pose, drum angles and rates, wind force, tensions"
+    );
     let (from, to): (Vec<u32>, Vec<u32>) = wires.into_iter().unzip();
     let taus = ["tau_1", "tau_2", "tau_3", "tau_4"].map(|n| c.vr(n));
     let plant_taus = ["tau_1", "tau_2", "tau_3", "tau_4"].map(|n| plant.vr(n));

@@ -6,7 +6,8 @@
 //! ref(t) - q_B(t + h), which holds the plate one step (v h = 2.5 mm at 0.5 m/s) behind the
 //! track, and the feed-forward was m (a_ref, g). Improved (the defaults): the PI integrates
 //! the error its leg forces were computed from (`fine_pi_sampled`) and the feed-forward is the
-//! fine plant's inverse dynamics (`fine_ff_dynamics`); and, switched on here with the plant's
+//! fine plant's inverse dynamics (`fine_ff_dynamics`), the coarse terms run on the anchors
+//! identified online (`identify_anchors`); and, switched on here with the plant's
 //! f_p = 50 N s/m (`f_p_ff_B`, off by default), the leg dampers' pull by the base's motion is
 //! cancelled.
 
@@ -24,7 +25,7 @@ fn before() -> Fmu<Controller> {
     let mut c = Fmu::<Controller>::new(None);
     assert_eq!(c.set_string("trajectory", "square"), Status::Ok);
     assert_eq!(c.set(&[("speed", 0.5), ("f_p_ff_B", 0.0)]), Status::Ok);
-    for name in ["fine_pi_sampled", "fine_ff_dynamics"] {
+    for name in ["fine_pi_sampled", "fine_ff_dynamics", "identify_anchors"] {
         assert_eq!(c.set_bool(name, false), Status::Ok);
     }
     assert!(c.initialize() <= Status::Warning, "{}", c.log.text());
@@ -80,9 +81,9 @@ fn under_gauss_seidel_the_improved_fine_stage_removes_the_one_step_lag() {
 }
 
 #[test]
-fn with_a_misaligned_deflecting_support_the_improved_fine_stage_stays_within_1_mm() {
+fn with_a_misaligned_deflecting_support_the_improved_controller_stays_within_1_mm() {
     // Anchors off by 0.2 m (drum 1 in x, drum 2 in y) and 0.1 m (drums 3 and 4), support
-    // deflection on: the coarse error reaches 0.2 m, twice the platform's +-0.1 m stroke.
+    // deflection on.
     let plant = || {
         let mut p = fmu_coarse::params::Params {
             deflection_enabled: true,
@@ -94,14 +95,25 @@ fn with_a_misaligned_deflecting_support_the_improved_fine_stage_stays_within_1_m
     };
     let old = nozzle_loop_in(&mut before(), plant(), SECONDS, Order::GaussSeidel);
     let new = nozzle_loop_in(&mut improved(50.0), plant(), SECONDS, Order::GaussSeidel);
+    let undamped = nozzle_loop_in(&mut improved(0.0), plant(), SECONDS, Order::GaussSeidel);
     report("misaligned, deflecting", &old, &new);
-    assert!(new.e_a > 0.1, "{}", new.e_a);
-    // Past the start (the plant starts away from its equilibrium under the misaligned anchors
-    // and the unit jumps some 0.13 m in 0.1 s): measured 3.0 mm before, 0.36 mm improved.
+    report("misaligned, deflecting, f_p_ff_B = 0", &old, &undamped);
+    println!("coarse error before: {:.3e} m", old.e_a);
+    // On the nominal anchors the coarse error reaches 0.2 m, twice the platform's +-0.1 m
+    // stroke, and the plant starts away from the equilibrium the controller believes in: the
+    // unit jumps some 0.13 m in 0.1 s. Measured: 3.0 mm after the first second, 21.8 mm in it.
+    assert!(old.e_a > 0.1, "{}", old.e_a);
     assert!(old.e_b_late > 2.0e-3, "{}", old.e_b_late);
-    assert!(new.e_b_late < 1.0e-3, "{}", new.e_b_late);
-    // The start transient itself: measured 21.8 mm before, 2.9 mm improved (7.6x).
-    assert!(old.e_b > 5.0 * new.e_b, "{} vs {}", old.e_b, new.e_b);
+    // On the identified anchors: 22 mm of coarse error, all of it in the jump (this plant
+    // starts in the nominal equilibrium, not its own), and the nozzle within 0.36 mm after
+    // the first second. In it: 0.77 mm with the dampers' pull cancelled, 2.2 mm without.
+    for run in [&new, &undamped] {
+        assert!(run.e_a < 0.04, "{}", run.e_a);
+        assert!(run.e_b_late < 0.5e-3, "{}", run.e_b_late);
+    }
+    assert!(new.e_b < 1.0e-3, "{}", new.e_b);
+    assert!(undamped.e_b < 3.0e-3, "{}", undamped.e_b);
+    assert!(old.e_b > 20.0 * new.e_b, "{} vs {}", old.e_b, new.e_b);
 }
 
 #[test]

@@ -72,6 +72,8 @@ pub struct Measured {
     pub drum_angle: [f64; 4],
     /// Drum rates \[rad/s\].
     pub drum_rate: [f64; 4],
+    /// Cable tensions at the drums \[N\].
+    pub tension: [f64; 4],
     /// Wind force on the unit \[N\].
     pub wind: Vector2<f64>,
     /// Plate pose q_B.
@@ -117,6 +119,8 @@ pub struct Settings {
     pub fine_damping: f64,
     /// The fine feed-forward from the fine plant's inverse dynamics (else m (a_ref, g)).
     pub fine_dynamics: bool,
+    /// The coarse terms run on the identified anchors ([`crate::anchors`]).
+    pub identify_anchors: bool,
 }
 
 /// Everything one evaluation finds.

@@ -17,8 +17,10 @@ mod vars;
 
 use fmi_export::{Context, Declare, Model, ModelError, ModelInfo, Values};
 use nalgebra::{Vector2, Vector3, Vector6};
+use printer_physics::rotation::q_a;
 use serde::{Deserialize, Serialize};
 
+use crate::anchors::{AnchorEstimate, CableReading, PRIOR_SD};
 use crate::feedforward::{FF_LOOKAHEAD, FF_STIFFNESS_GAIN};
 use crate::fine::{base_pose, KD_DEFAULT};
 use crate::hinf::{self, Hinf};
@@ -107,6 +109,8 @@ pub struct Controller {
     base: BaseHistory,
     /// A limited torque command has been reported in the log.
     reported: bool,
+    /// The anchors as identified so far (nominal unless `identify_anchors`).
+    anchors: AnchorEstimate,
     /// Constant (the nominal plant): rebuilt rather than stored in snapshots.
     #[serde(skip)]
     nominal: Nominal,
@@ -121,6 +125,7 @@ impl Controller {
             angles: [p[3], p[4], p[5]],
             drum_angle: i.drum_angle.map(|h| v[h]),
             drum_rate: i.drum_rate.map(|h| v[h]),
+            tension: i.tension.map(|h| v[h]),
             wind: Vector2::new(v[i.wind[0]], v[i.wind[1]]),
             plate: Vector6::from_fn(|k, _| v[i.plate[k]]),
             plate_rate: Vector6::from_fn(|k, _| v[i.plate_rate[k]]),
@@ -129,8 +134,15 @@ impl Controller {
     }
 
     fn commands(&self, time: f64, v: &Values) -> Result<Commands, ModelError> {
+        let identified;
+        let nominal = if self.settings.identify_anchors {
+            identified = self.anchors.apply(&self.nominal);
+            &identified
+        } else {
+            &self.nominal
+        };
         let laws = Laws {
-            nominal: &self.nominal,
+            nominal,
             settings: &self.settings,
             trajectory: self.reference.trajectory(),
             coarse_pi: &self.coarse_pi,
@@ -153,6 +165,17 @@ impl Controller {
                 sum.as_slice()
             ));
         }
+    }
+}
+
+/// What the anchors' identification measures: the cables at the measured pose.
+fn cable_reading(m: &Measured) -> CableReading {
+    let [phi, theta, psi] = m.angles;
+    CableReading {
+        position: m.position,
+        rotation: q_a(phi, theta, psi),
+        drum_angle: m.drum_angle,
+        tension: m.tension,
     }
 }
 
@@ -193,6 +216,7 @@ impl Model for Controller {
             fine_sampled: true,
             fine_damping: 0.0,
             fine_dynamics: true,
+            identify_anchors: true,
         };
         Controller {
             vars,
@@ -205,6 +229,7 @@ impl Model for Controller {
             issued: None,
             base: BaseHistory::default(),
             reported: false,
+            anchors: AnchorEstimate::new(PRIOR_SD),
             nominal,
         }
     }
@@ -221,6 +246,7 @@ impl Model for Controller {
         self.settings = checked.settings;
         self.coarse_pi = checked.coarse_pi;
         self.fine_pi = checked.fine_pi;
+        self.anchors = checked.anchors;
         self.hinf = if self.settings.hinf {
             let bad = |e| ModelError::invalid_parameter("hinf_design", e);
             let choice: hinf::Choice = v.string(p.hinf_design).parse().map_err(bad)?;
@@ -246,6 +272,13 @@ impl Model for Controller {
     }
 
     fn outputs(&mut self, time: f64, v: &mut Values, _cx: &mut Context) -> Result<(), ModelError> {
+        if self.settings.identify_anchors && self.issued.is_none() {
+            // The first command already spans the cables from measured anchors (without it,
+            // on the worst misaligned set-up: a 32 mm coarse and 5 mm nozzle kick in the
+            // first 0.5 s).
+            let reading = cable_reading(&self.measured(v));
+            self.anchors.update(&self.nominal, &reading);
+        }
         let m = self.measured(v);
         let [phi, theta, psi] = m.angles;
         let pose = base_pose(m.position, phi, theta, psi);
@@ -270,6 +303,10 @@ impl Model for Controller {
         v[o.reference[1]] = c.reference.pos.y;
         v[o.error[0]] = c.coarse_error.norm();
         v[o.error[1]] = c.plate_error.fixed_rows::<2>(0).norm();
+        for (d, h) in self.anchors.offsets().iter().zip(&o.anchor_offsets) {
+            v[h[0]] = d.x;
+            v[h[1]] = d.y;
+        }
         Ok(())
     }
 
@@ -287,6 +324,10 @@ impl Model for Controller {
         }
         if let Some(k) = self.hinf.as_mut() {
             k.advance(&c.coarse_error, h).map_err(ModelError::new)?;
+        }
+        if self.settings.identify_anchors {
+            let reading = cable_reading(&self.measured(v));
+            self.anchors.update(&self.nominal, &reading);
         }
         if self.settings.fine {
             let error = match self.issued {

@@ -4,6 +4,7 @@
 use fmi_export::{BoolRef, Declare, RealRef, StrRef};
 use serde::{Deserialize, Serialize};
 
+use crate::anchors::PRIOR_SD;
 use crate::feedforward::{FF_LOOKAHEAD, FF_STIFFNESS_GAIN};
 use crate::fine::{KD_DEFAULT, KI_8_1, KP_8_1};
 use crate::nominal::Nominal;
@@ -52,6 +53,10 @@ pub struct Params {
     pub fine_damping: RealRef,
     /// fine_ff_dynamics.
     pub fine_dynamics: BoolRef,
+    /// identify_anchors.
+    pub identify_anchors: BoolRef,
+    /// anchor_prior_sd.
+    pub anchor_prior_sd: RealRef,
 }
 
 /// Declares every parameter.
@@ -191,6 +196,20 @@ pub fn declare_params(d: &mut Declare, nominal: &Nominal) -> Params {
         "fine feed-forward (with enable_fine_ff) from the fine plant's inverse dynamics (3-65) \
          along the reference (false: m_ff_B (a_ref, g) of the plate's weight and acceleration)",
     );
+    let identify_anchors = d.parameter_bool(
+        "identify_anchors",
+        true,
+        "identify the anchor positions online from the drums (their torques and angles) and \
+         the measured pose, and run pre-tension, feed-forward and PI on the identified \
+         geometry (false: the nominal anchors, as the thesis's controller)",
+    );
+    let anchor_prior_sd = d.parameter_real(
+        "anchor_prior_sd",
+        "m",
+        PRIOR_SD,
+        "standard deviation per axis of the anchors' misalignment the identification starts \
+         from (the set-up's tolerance)",
+    );
     Params {
         trajectory,
         speed,
@@ -209,5 +228,7 @@ pub fn declare_params(d: &mut Declare, nominal: &Nominal) -> Params {
         fine_sampled,
         fine_damping,
         fine_dynamics,
+        identify_anchors,
+        anchor_prior_sd,
     }
 }

@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use super::laws::Settings;
 use super::params::{Params, AXES_B};
+use crate::anchors::AnchorEstimate;
 use crate::nominal::Nominal;
 use crate::pi::Pi;
 use crate::pretension::{pretension, PretensionError};
@@ -112,6 +113,8 @@ pub struct Checked {
     pub coarse_pi: Pi<2>,
     /// Fine PI at rest.
     pub fine_pi: Pi<6>,
+    /// The anchors' identification at its prior.
+    pub anchors: AnchorEstimate,
 }
 
 fn require(ok: bool, name: &str, why: &str) -> Result<(), ModelError> {
@@ -177,6 +180,12 @@ pub fn check_parameters(p: &Params, v: &Values) -> Result<Checked, ModelError> {
         "m_ff_B",
         "must be zero or positive and finite",
     )?;
+    let prior_sd = v[p.anchor_prior_sd];
+    require(
+        prior_sd > 0.0 && prior_sd.is_finite(),
+        "anchor_prior_sd",
+        "must be positive and finite",
+    )?;
     let fine_damping = v[p.fine_damping];
     require(
         fine_damping >= 0.0 && fine_damping.is_finite(),
@@ -200,7 +209,9 @@ pub fn check_parameters(p: &Params, v: &Values) -> Result<Checked, ModelError> {
             fine_sampled: v[p.fine_sampled],
             fine_damping,
             fine_dynamics: v[p.fine_dynamics],
+            identify_anchors: v[p.identify_anchors],
         },
+        anchors: AnchorEstimate::new(prior_sd),
         coarse_pi: Pi::new(
             SVector::from_element(kp_a),
             SVector::from_element(ki_a),

@@ -18,6 +18,8 @@ pub struct Inputs {
     pub drum_angle: [RealRef; 4],
     /// omega_m_1..4.
     pub drum_rate: [RealRef; 4],
+    /// tension_1..4.
+    pub tension: [RealRef; 4],
     /// F_wind_x, F_wind_y.
     pub wind: [RealRef; 2],
     /// x_B .. zeta_B.
@@ -39,6 +41,8 @@ pub struct Outputs {
     pub error: [RealRef; 2],
     /// tau_pre_i, tau_ff_i, tau_pi_i, tau_hinf_i: the coarse terms.
     pub terms: [[RealRef; 4]; 4],
+    /// anchor_dx_hat_i, anchor_dy_hat_i: the identified anchor offsets.
+    pub anchor_offsets: [[RealRef; 2]; 4],
 }
 
 /// All handles.
@@ -75,6 +79,12 @@ fn declare_inputs(d: &mut Declare, nominal: &Nominal) -> Inputs {
         let desc = format!("drum {i} rate (predicts the drum angle for the feed-forward)");
         d.input_real(&n, "rad/s", 0.0, &desc)
     });
+    let tension = indexed(d, "tension", |d, n, i| {
+        let desc = format!(
+            "cable {i} tension at the drum, a load cell (identifies anchor {i}; 0 if unconnected)"
+        );
+        d.input_real(&n, "N", 0.0, &desc)
+    });
     let wind = [("F_wind_x", "x"), ("F_wind_y", "y")].map(|(n, axis)| {
         let desc =
             format!("measured wind force {axis} on the unit (feed-forward; 0 if unconnected)");
@@ -86,6 +96,7 @@ fn declare_inputs(d: &mut Declare, nominal: &Nominal) -> Inputs {
         pose,
         drum_angle,
         drum_rate,
+        tension,
         wind,
         plate,
         plate_rate,
@@ -142,12 +153,25 @@ fn declare_outputs(d: &mut Declare, i: &Inputs) -> Outputs {
             h
         })
     });
+    let anchor_offsets = std::array::from_fn(|i| {
+        ["x", "y"].map(|axis| {
+            let desc = format!(
+                "identified offset {axis} of anchor {} from its nominal position (0 unless \
+                 identify_anchors)",
+                i + 1
+            );
+            let h = d.output_real(&format!("anchor_d{axis}_hat_{}", i + 1), "m", &desc);
+            d.depends(h, &[]);
+            h
+        })
+    });
     Outputs {
         tau,
         force,
         reference,
         error: [e_a, e_b],
         terms,
+        anchor_offsets,
     }
 }
 

@@ -12,6 +12,7 @@ use fmu_coarse::integrate::advance;
 use fmu_coarse::params::Params;
 use fmu_coarse::plant::Plant;
 use fmu_controller::Controller;
+use printer_physics::rotation::q_a;
 
 /// Communication step [s] (SPEC 4).
 pub const STEP: f64 = 0.005;
@@ -154,9 +155,12 @@ impl Coarse {
         {
             out.push((n.to_string(), x[k]));
         }
+        let q = q_a(x[3], x[4], x[5]);
+        let cables = fmu_coarse::dynamics::cables(&self.plant, x, &q);
         for i in 0..4 {
             out.push((format!("phi_m_{}", i + 1), x[DRUM + i]));
             out.push((format!("omega_m_{}", i + 1), x[VEL + DRUM + i]));
+            out.push((format!("tension_{}", i + 1), cables[i].t));
         }
         if self.wind_measured {
             out.push(("F_wind_x".into(), self.wind[0]));
