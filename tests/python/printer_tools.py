@@ -36,7 +36,10 @@ COMPONENTS = ["Coarse", "Fine", "Controller"]  # declaration order in the SSD
 # orchestrator's scenarios exist only in the orchestrator.
 PARAMS = {
     "Controller": {"trajectory": "spiral", "speed": 0.3, "enable_hinf": False},
-    "Coarse": {"wind_mode": "model"},
+    # Every anchor misaligned, so the Controller's anchor identification (identify_anchors, on
+    # by default) has something to find and its outputs are signals, not rounding noise.
+    "Coarse": {"wind_mode": "model", "anchor_dx_1": 0.2, "anchor_dy_2": 0.1, "anchor_dy_3": -0.15,
+               "anchor_dx_4": -0.1},
 }
 
 NS = {

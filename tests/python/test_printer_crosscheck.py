@@ -47,7 +47,9 @@ N = round(STOP / pt.H) + 1  # rows: t = 0 and the end of each of the 12 000 step
 # most, 29 ulps of 1.5 m), and through the stiff crane cable (3.8 MN/m: one ulp of z_A is 8e-10 N)
 # so do crane_tension (2.7e-8 N of 2500 N) and vz_A (8e-13 m/s). These three barely move (z_A by
 # 1e-9 m per step), so in units of their step change they are the worst columns: 6.2e-6, 5.6e-6,
-# 4.3e-6; every other column stays below 3.1e-9.
+# 4.3e-6; every other column stays below 3.1e-9. (With the misaligned anchors of pt.PARAMS and
+# their identification the worst libcosim column is the pre-tension on the identified anchors,
+# 5.4e-6.)
 # 1e-4 is 16 times the worst measured residual and 1800 times below the smallest lag.
 # A column that never changes (H-infinity off, deflection off) must agree exactly.
 TOL = 1e-4
@@ -117,14 +119,15 @@ def test_the_bindings_written_for_libcosim_are_the_orchestrators_param_flags(ssd
     assert all(np.array_equal(flags[c], jacobi[c]) for c in jacobi)
     # and every setting took effect: the spiral at 0.3 m/s (path length 0.3 m/s x 60 s less the
     # ramp-in: 17.86 m; the default 0.1 m/s would give a third), the turbulence (zero when off),
-    # H-infinity off, the PI and feed-forward on, the unit tracking within half a millimetre.
+    # H-infinity off, the PI and feed-forward on, the unit tracking within 5 mm on the misaligned
+    # anchors (measured 4.1 mm, in the first seconds while the identification converges).
     path = np.sum(np.hypot(np.diff(jacobi["Controller.x_ref"]), np.diff(jacobi["Controller.y_ref"])))
     assert 17.5 < path < 18.0, path
     assert np.max(np.hypot(jacobi["Coarse.F_wind_x"], jacobi["Coarse.F_wind_y"])) > 50.0
     for i in range(1, 5):
         assert not jacobi[f"Controller.tau_hinf_{i}"].any()
         assert np.ptp(jacobi[f"Controller.tau_pi_{i}"]) > 1.0 and np.ptp(jacobi[f"Controller.tau_ff_{i}"]) > 1.0
-    assert jacobi["Controller.e_A"].max() < 1e-3
+    assert jacobi["Controller.e_A"].max() < 5e-3
 
 
 # -------------------------------------------------------------------- 1. libcosim vs Jacobi
@@ -136,7 +139,7 @@ def test_libcosim_runs_the_projects_ssp_and_matches_orchestrator_jacobi(jacobi, 
     assert np.array_equal(np.round(jacobi["time"] * 1e9).astype(np.int64), libcosim["time_ns"])
     cols = pt.common_columns(jacobi, libcosim)
     # Every Real output of the three FMUs (libcosim's time series holds Reals only).
-    assert len(cols) == 94, len(cols)
+    assert len(cols) == 102, len(cols)
     fr = assert_agree(jacobi, libcosim, cols, "libcosim vs orchestrator jacobi")
     assert 0 < max(fr.values())  # not the same run twice: the step-size rounding shows
     # The two Booleans at the last point (no cable went slack, the legs stayed in stroke).
@@ -150,7 +153,7 @@ def test_libcosim_initial_values_on_the_shipped_ssd_equal_the_bindings(libcosim,
     plain = pt.write_system(work / "plain", params={})
     res, _ = pt.run_libcosim(plain, STOP, initial_values=pt.PARAMS)
     cols = pt.common_columns(libcosim, res)
-    assert len(cols) == 96  # 94 Real series and the 2 Booleans at the end
+    assert len(cols) == 104  # 102 Real series and the 2 Booleans at the end
     assert all(np.array_equal(res[c], libcosim[c]) for c in cols)
 
 
@@ -163,7 +166,7 @@ def test_the_libcosim_residual_is_its_step_sizes(ssd, jacobi, libcosim):
     assert np.any(h != pt.H) and np.max(np.abs(h - pt.H)) < 1e-14
     replay, _ = pt.run_fmpy_master(ssd, STOP, times=libcosim["time"])
     cols = pt.common_columns(libcosim, replay)
-    assert len(cols) == 94
+    assert len(cols) == 102
     diff = {c: float(np.max(np.abs(replay[c] - libcosim[c]))) for c in cols}
     assert max(diff.values()) == 0.0, {c: d for c, d in diff.items() if d}
 
@@ -177,7 +180,7 @@ def test_fmpy_master_gives_orchestrator_jacobi_bit_for_bit(ssd, jacobi):
     mine, _ = pt.run_fmpy_master(ssd, STOP)
     assert np.array_equal(mine["time"], jacobi["time"])
     cols = pt.common_columns(jacobi, mine)
-    assert len(cols) == 96  # the 94 Reals and the 2 Booleans
+    assert len(cols) == 104  # the 102 Reals and the 2 Booleans
     diff = {c: float(np.max(np.abs(mine[c] - jacobi[c]))) for c in cols}
     print("fmpy master vs orchestrator jacobi: max |diff| over all columns", max(diff.values()))
     assert max(diff.values()) == 0.0, {c: d for c, d in diff.items() if d}
@@ -190,10 +193,15 @@ def test_a_one_step_lag_is_far_outside_the_tolerance(jacobi, gauss_seidel):
     # Gauss-Seidel is Jacobi with the plants' outputs reaching the Fine stage and the
     # Controller one step earlier: the size of a one-step-lag bug. On every output of the
     # closed loop it is at least 0.18 of a step's change (1800 TOL); the open-loop ones
-    # (reference, wind, pre-tension, H-infinity off, deflection off) are identical.
-    cols = pt.common_columns(jacobi, gauss_seidel)
+    # (reference, wind, H-infinity off, deflection off) are identical.
+    # The identified anchor offsets, and the pre-tension computed on them, jump by the
+    # misalignment in the first step (the identification's calibration at rest), and that jump
+    # is their one-step scale: a lag of the slow refinement after it is small against it, so
+    # they sit in neither group (libcosim and fmpy must still agree on them, above).
+    cols = [c for c in pt.common_columns(jacobi, gauss_seidel)
+            if not c.split(".")[1].startswith(("anchor_d", "tau_pre"))]
     fr = lag_fractions(jacobi, gauss_seidel, cols)
-    open_loop = {c for c in cols if c.split(".")[1].startswith(("x_ref", "y_ref", "tau_pre", "tau_hinf", "deflection",
+    open_loop = {c for c in cols if c.split(".")[1].startswith(("x_ref", "y_ref", "tau_hinf", "deflection",
                                                                    "F_wind", "wind_speed", "slack", "stroke"))}
     print("gauss-seidel vs jacobi, smallest closed-loop |diff| / one-step change:",
           sorted((fr[c], c) for c in cols if c not in open_loop)[:3])
@@ -205,8 +213,9 @@ def test_a_one_step_lag_is_far_outside_the_tolerance(jacobi, gauss_seidel):
 def test_a_missed_parameter_is_far_outside_the_tolerance(jacobi, work):
     # libcosim on the SSD without the Coarse binding (wind_mode stays "off"): the check fails
     # on the wind and on everything the wind moves, even where the controllers compensate it
-    # well. Measured, in one-step changes: F_wind 48, tau_ff 0.40, x_A 0.038 (380 TOL), and the
-    # nozzle x_B, which the fine stage holds on the track, 0.0025 (25 TOL).
+    # well. Measured, in one-step changes: F_wind 48, tau_ff 1.7, x_A 1.8, and the nozzle x_B,
+    # which the fine stage holds on the track, 0.051 (510 TOL). (Without the Coarse binding the
+    # anchors are also aligned, so the identification finds other anchors as well.)
     calm = dict(pt.PARAMS)
     del calm["Coarse"]
     res, _ = pt.run_libcosim(pt.write_system(work / "no-wind", calm), STOP)
@@ -295,7 +304,9 @@ def test_inputs_one_step_late_show_the_controllers_feedthrough_lag(ssd, gauss_se
     # of the step, t_k+1; a table giving it the row at t_k (the natural reading of "the input at
     # time t") feeds it one step late. Its outputs that depend on the plant (tau, f, errors)
     # then lag by about one step's change, far outside the tolerance; its open-loop outputs
-    # (reference, pre-tension) do not depend on the inputs and still agree.
+    # (the reference) do not depend on the inputs and still agree. The pre-tension depends on
+    # them only through the identified anchors, which a one-step shift of their inputs moves
+    # little (measured 5e-4 of a step's change): it is in neither group.
     late, _ = simulate_alone("Controller", recorded_inputs(gauss_seidel, "Controller", ssd, gauss_seidel_order=False))
     fr = lag_fractions(gauss_seidel, late, [c for c in late if c.startswith("Controller.")])
     print("controller fed one step late, |diff| / one-step change:",
@@ -303,7 +314,7 @@ def test_inputs_one_step_late_show_the_controllers_feedthrough_lag(ssd, gauss_se
     for c in ("Controller.tau_1", "Controller.tau_pi_1", "Controller.f_1", "Controller.f_6", "Controller.e_A",
               "Controller.e_B"):
         assert fr[c] > 1000 * TOL, (c, fr[c])
-    for c in ("Controller.x_ref", "Controller.y_ref", "Controller.tau_pre_1"):
+    for c in ("Controller.x_ref", "Controller.y_ref"):
         assert fr[c] < TOL, (c, fr[c])
 
 
