@@ -216,3 +216,19 @@ fn a_serialized_snapshot_restores_every_state_bit_for_bit() {
     assert_eq!(first, again);
     assert!(first[2].abs() > 0.0 && first[1].abs() > 0.0, "{first:?}");
 }
+
+#[test]
+fn both_shipped_designs_load_and_hold_the_figures_they_were_designed_with() {
+    let resources = Path::new(env!("CARGO_MANIFEST_DIR")).join("resources");
+    for (design, order, gamma) in [("nominal", 50, "0.358"), ("robust", 12, "0.966")] {
+        let mut c = Fmu::<Controller>::new(Some(resources.clone()));
+        assert_eq!(c.set_bool("enable_hinf", true), Status::Ok);
+        assert_eq!(c.set_string("hinf_design", design), Status::Ok);
+        assert_eq!(c.initialize(), Status::Ok, "{}", c.log.text());
+        let log = c.log.text();
+        assert!(
+            log.contains(&format!("'{design}' of order {order} (gamma {gamma}")),
+            "{log}"
+        );
+    }
+}

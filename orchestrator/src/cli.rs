@@ -29,7 +29,8 @@ pub struct Cli {
 pub enum Command {
     /// Run a system (by default the printer) and write results.csv and summary.md.
     Run(RunArgs),
-    /// Run a named campaign of printer runs in parallel and write DIR/report.md.
+    /// Run a named campaign of printer runs in parallel and write DIR/report.md and its PNG
+    /// figures in DIR/figures/.
     Campaign(CampaignArgs),
     /// Show an FMU's variables, units and capabilities.
     Inspect {
@@ -88,7 +89,7 @@ pub struct RunArgs {
 pub struct CampaignArgs {
     /// The campaign: quick or thesis.
     pub name: String,
-    /// Output directory for report.md.
+    /// Output directory for report.md and figures/.
     #[arg(long, value_name = "DIR", default_value = "report")]
     pub out: PathBuf,
     /// Runs at a time (default: one per core).

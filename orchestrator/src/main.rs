@@ -88,10 +88,10 @@ fn campaign(args: CampaignArgs) -> anyhow::Result<ExitCode> {
     let flag = Arc::clone(&cancel);
     ctrlc::set_handler(move || flag.store(true, Ordering::Relaxed))
         .context("installing the Ctrl-C handler")?;
-    let runs = campaign.runs()?;
+    let (runs, gallery) = campaign.plan()?;
     let (results, wall) =
         camp::run_campaign(&args.ssp, runs, args.jobs.map(|j| j as usize), &cancel)?;
-    let report = camp::write_report(&args.out, campaign.name, &results, wall)?;
+    let report = camp::write_report(&args.out, campaign.name, &results, &gallery, wall)?;
     let failed = results.iter().filter(|r| r.outcome.is_err()).count();
     println!(
         "{} runs, {failed} failed, {:.1} s; report: {}",

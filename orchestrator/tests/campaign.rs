@@ -1,6 +1,6 @@
 //! The `quick` campaign through the packaged printer FMUs, asserting the qualitative findings
-//! of issue 9 with the figures measured on this project's machine (runs are deterministic: the
-//! wind is seeded).
+//! of issue 9 with the metrics measured on this project's machine (runs are deterministic: the
+//! wind is seeded), and the PNG figures of its report.
 //!
 //! It needs `target/fmu/printer.ssp` (or `ORCHESTRATOR_PRINTER_SSP=path.ssp`); when it is
 //! missing the test builds it with `cargo xtask package`, as `run.sh` does.
@@ -9,7 +9,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::sync::atomic::AtomicBool;
 
-use orchestrator::campaign::{find, run_campaign, write_report, Figures, RunResult, REPORT};
+use orchestrator::campaign::{
+    find, run_campaign, write_report, Metrics, RunResult, FIGURES, REPORT,
+};
 
 fn printer_ssp() -> PathBuf {
     if let Some(path) = std::env::var_os("ORCHESTRATOR_PRINTER_SSP") {
@@ -29,7 +31,7 @@ fn printer_ssp() -> PathBuf {
     ssp
 }
 
-fn figures<'a>(results: &'a [RunResult], name: &str) -> &'a Figures {
+fn metrics<'a>(results: &'a [RunResult], name: &str) -> &'a Metrics {
     let run = results
         .iter()
         .find(|r| r.spec.name == name)
@@ -40,38 +42,35 @@ fn figures<'a>(results: &'a [RunResult], name: &str) -> &'a Figures {
 }
 
 fn coarse_max(results: &[RunResult], name: &str) -> f64 {
-    figures(results, name).summary.coarse_error.unwrap().max
+    metrics(results, name).summary.coarse_error.unwrap().max
 }
 
 #[test]
 fn the_quick_campaign_shows_the_thesis_findings() {
-    let campaign = find("quick").unwrap();
-    let (results, wall) = run_campaign(
-        &printer_ssp(),
-        campaign.runs().unwrap(),
-        None,
-        &AtomicBool::new(false),
-    )
-    .unwrap();
+    let (runs, gallery) = find("quick").unwrap().plan().unwrap();
+    let (results, wall) =
+        run_campaign(&printer_ssp(), runs, None, &AtomicBool::new(false)).unwrap();
     assert_eq!(results.len(), 11);
     assert!(results.iter().all(|r| r.outcome.is_ok()));
 
     // Feed-forward: 59.46 mm -> 0.263 mm max coarse error (measured).
-    let hinf = coarse_max(&results, "hinf spiral 0.3");
-    let ff = coarse_max(&results, "hinf+ff spiral 0.3");
-    let pi = coarse_max(&results, "hinf+ff+pi spiral 0.3");
+    let hinf = coarse_max(&results, "nominal hinf spiral 0.3");
+    let ff = coarse_max(&results, "nominal hinf+ff spiral 0.3");
+    let pi = coarse_max(&results, "nominal hinf+ff+pi spiral 0.3");
     assert!((50e-3..70e-3).contains(&hinf), "H-inf only: {hinf}");
     assert!(ff < hinf / 100.0, "FF {ff} against H-inf {hinf}");
     // With the plant matching the controller's model the PI does not lower it further: it adds
     // 0.263 -> 0.388 mm (the thesis's -50 % at 0.3 m/s is not reproduced; see the report).
     assert!(pi > ff && pi < 0.5e-3, "PI {pi} against FF {ff}");
-    // With misaligned anchors (the FF's model wrong) the PI does lower it: 174.04 -> 172.85 mm,
-    // and the RMS 130.1 -> 108.1 mm.
-    let ff_mis = figures(&results, "hinf+ff misaligned")
+    // With misaligned anchors the FF starts from the wrong cable geometry; the Controller
+    // identifies the anchors online (identify_anchors, on by default), which keeps the FF at
+    // 2.438 mm max (174 mm without it), and the PI lowers what is left: 2.438 -> 2.335 mm, RMS
+    // 1.445 -> 1.373 mm.
+    let ff_mis = metrics(&results, "nominal hinf+ff misaligned")
         .summary
         .coarse_error
         .unwrap();
-    let pi_mis = figures(&results, "hinf+ff+pi misaligned")
+    let pi_mis = metrics(&results, "nominal hinf+ff+pi misaligned")
         .summary
         .coarse_error
         .unwrap();
@@ -81,15 +80,16 @@ fn the_quick_campaign_shows_the_thesis_findings() {
         pi_mis.max,
         ff_mis.max
     );
+    assert!(ff_mis.max < 5e-3, "FF misaligned {}", ff_mis.max);
     assert!(
-        pi_mis.rms < 0.9 * ff_mis.rms,
+        pi_mis.rms < 0.97 * ff_mis.rms,
         "PI {} against FF {}",
         pi_mis.rms,
         ff_mis.rms
     );
 
     // Fine stage: nozzle max 0.152 mm under the coarse 0.388 mm, all of the time within 1 mm.
-    let dual = figures(&results, "hinf+ff+pi+fine spiral 0.3");
+    let dual = metrics(&results, "nominal hinf+ff+pi+fine spiral 0.3");
     let (coarse, nozzle) = (
         dual.summary.coarse_error.unwrap(),
         dual.summary.nozzle_error.unwrap(),
@@ -103,8 +103,8 @@ fn the_quick_campaign_shows_the_thesis_findings() {
     assert_eq!(nozzle.within_1mm, 1.0);
 
     // Wind: 16.4 mm open loop, 0.060 mm closed loop (272x).
-    let open = figures(&results, "open-loop wind").wind_deflection.unwrap();
-    let closed = figures(&results, "closed-loop wind")
+    let open = metrics(&results, "open-loop wind").wind_deflection.unwrap();
+    let closed = metrics(&results, "closed-loop wind")
         .wind_deflection
         .unwrap();
     assert!(open > 10e-3, "open-loop deflection {open}");
@@ -120,12 +120,50 @@ fn the_quick_campaign_shows_the_thesis_findings() {
     assert!((20e3..40e3).contains(&dual.summary.peak_tension.unwrap()));
 
     let dir = tempfile::tempdir().unwrap();
-    let report = write_report(dir.path(), "quick", &results, wall).unwrap();
+    let report = write_report(dir.path(), "quick", &results, &gallery, wall).unwrap();
     assert_eq!(report, dir.path().join(REPORT));
     let text = std::fs::read_to_string(report).unwrap();
-    assert!(text.contains("| hinf+ff spiral 0.3 | 0.263 |"), "{text}");
+    assert!(
+        text.contains("| nominal hinf+ff spiral 0.3 | 0.263 |"),
+        "{text}"
+    );
     assert!(
         text.contains("open loop 16.38 mm, closed loop 0.0602 mm"),
         "{text}"
     );
+    assert!(
+        text.contains("Nominal design: 0.3 m/s: 59.46 -> 0.26 mm"),
+        "{text}"
+    );
+    assert!(!text.contains("not drawn"), "{text}");
+
+    // The figures: each a PNG of the size its panels give (one equal-axes panel 850 x 800, one
+    // time panel 1000 x 700, n stacked time panels 1000 x (40 + 300 n)), each linked.
+    let expected = [
+        ("fig6-01_stages_overview.png", (850, 800)),
+        ("fig6-02_stages_error.png", (1000, 940)),
+        ("fig6-12_cable_tensions.png", (1000, 700)),
+        ("fig6-13_wind_rejection.png", (1000, 640)),
+        ("fig6-15_misaligned_error.png", (1000, 700)),
+        ("fig8-02_nozzle_error.png", (1000, 700)),
+    ];
+    let files: Vec<&str> = gallery.figures.iter().map(|f| f.file.as_str()).collect();
+    assert_eq!(files, expected.map(|e| e.0));
+    for (file, size) in expected {
+        let path = dir.path().join(FIGURES).join(file);
+        let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        assert_eq!(png_size(&bytes), Some(size), "{file}");
+        assert!(
+            text.contains(&format!("]({FIGURES}/{file})")),
+            "{file} not linked"
+        );
+    }
+}
+
+/// Width and height from a PNG's IHDR chunk, which the format puts first: the 8-byte
+/// signature, the chunk length and type, then width and height as big-endian u32.
+fn png_size(bytes: &[u8]) -> Option<(u32, u32)> {
+    let be = |at: usize| Some(u32::from_be_bytes(bytes.get(at..at + 4)?.try_into().ok()?));
+    (bytes.starts_with(b"\x89PNG\r\n\x1a\n") && bytes.get(12..16) == Some(b"IHDR")).then_some(())?;
+    Some((be(16)?, be(20)?))
 }

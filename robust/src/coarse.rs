@@ -1,12 +1,16 @@
 //! The coarse stage's design problem (thesis section 5-4, SPEC section 5): the generalized plant
-//! (5-21) with the thesis's weights plus an input weight, the output-multiplicative uncertainty
+//! (5-21) with the thesis's weights plus an input weight, the uncertain plant (5-52) that adds
+//! the output-multiplicative uncertainty channel (for DK-iteration, `dk.rs`), the uncertainty
 //! bound over the site (5-42)-(5-44), and the nominal and robust analysis of a controller.
 //!
 //! Signals: d (2, wind force), r (2, reference), u (4, drum torques); z1 = W_y G u,
-//! z2 = W_e e, z3 = w_u u, measured e = W_r r - G_d W_d d - G u (5-21). The controller is
+//! z2 = W_e e, z3 = w_u u, measured e = W_r r - G_d W_d d - G u (5-21); in (5-52) also
+//! u_Delta (2, entering at the plant output) and y_Delta = W_Delta G u (2). The controller is
 //! `u = K e` (positive feedback on e, the sign convention of `hinf.rs`), i.e. it sees the
 //! tracking error, as the controller FMU does.
 
+use crate::dk::DkOptions;
+use crate::hinf::HinfOptions;
 use crate::norm::{freq_response, hinf_norm, NormError};
 use crate::ss::{GeneralizedPlant, ModelError, StateSpace};
 use crate::weights::{series, Tf};
@@ -48,22 +52,78 @@ impl Weights {
         w.wy = w.wy.inverse();
         w
     }
+
+    /// The robust design's weights (thesis section 5-4-10): [`Weights::spec`] with the relaxed
+    /// performance weight (5-67), `W_e = (s/0.5 + 5) / (s + 5 * 0.08)` (12.5 at low, 2 at high
+    /// frequency: a tracking error of 0.08 admitted instead of the 0.01 of (5-59)), the change
+    /// the thesis found to lower mu most.
+    pub fn robust() -> Self {
+        Self {
+            we: Tf::first_order_power(1.0 / 0.5, 5.0, 1.0, 5.0 * 0.08, 1),
+            ..Self::spec()
+        }
+    }
 }
 
 /// The generalized plant (5-21) plus z3 = w_u u, for a linear model of the coarse stage.
 /// Inputs `[d; r; u]` (2 + 2 + 4), outputs `[z1; z2; z3; e]` (2 + 2 + 4 + 2).
 pub fn generalized_plant(lm: &LinearModel, w: &Weights) -> Result<GeneralizedPlant, ModelError> {
+    build_plant(lm, w, None)
+}
+
+/// The uncertain generalized plant (5-52) plus z3 = w_u u: the plant (5-21) with the
+/// output-multiplicative uncertainty channel of (5-42) opened, for DK-iteration.
+/// Inputs `[u_Delta; d; r; u]` (2 + 2 + 2 + 4), outputs `[y_Delta; z1; z2; z3; e]`
+/// (2 + 2 + 2 + 4 + 2).
+///
+/// The perturbation enters at the plant output, `y = G u + G_d W_d d + u_Delta`, so
+/// `e = W_r r - G_d W_d d - u_Delta - G u` (the argument of T and S in (5-46)-(5-51)), and
+/// `y_Delta = W_Delta G u` ((5-50): `W_Delta G K (I + G K)^-1 (..)` is `W_Delta` times the
+/// torque path's output `G u`). Closing `u_Delta = Delta y_Delta` gives `G_p = (I + W_Delta
+/// Delta) G` of (5-42). The wind path G_d W_d d is not perturbed: the bound (5-44) that
+/// W_Delta covers measures how the grid plants' torque path G_p differs from G, nothing else.
+/// With the controller `u = K e` the closed loop is N of (5-52) (plus the z3 row).
+pub fn uncertain_plant(
+    lm: &LinearModel,
+    w: &Weights,
+    w_delta: &Tf,
+) -> Result<GeneralizedPlant, ModelError> {
+    build_plant(lm, w, Some(w_delta))
+}
+
+/// Both plants: (5-21) without, (5-52) with the uncertainty channel (one code path, so that
+/// the robust design's plant is the nominal one plus the channel and nothing else).
+fn build_plant(
+    lm: &LinearModel,
+    w: &Weights,
+    w_delta: Option<&Tf>,
+) -> Result<GeneralizedPlant, ModelError> {
     let n = lm.a.nrows();
     let (wd, we, wy) = (w.wd.to_ss(2), w.we.to_ss(2), w.wy.to_ss(2));
-    let (nd, ne, ny) = (wd.nstates(), we.nstates(), wy.nstates());
-    // States: x_u (G driven by u), x_d (G_d driven by W_d d), W_d, W_e, W_y.
+    // Without the channel, an empty weight: no states and no outputs, of the 2 plant outputs.
+    let wdel = w_delta.map_or_else(
+        || StateSpace {
+            a: DMatrix::zeros(0, 0),
+            b: DMatrix::zeros(0, 2),
+            c: DMatrix::zeros(0, 0),
+            d: DMatrix::zeros(0, 2),
+        },
+        |t| t.to_ss(2),
+    );
+    let k = wdel.noutputs();
+    let (nd, ne, ny, nl) = (wd.nstates(), we.nstates(), wy.nstates(), wdel.nstates());
+    // States: x_u (G driven by u), x_d (G_d driven by W_d d), W_d, W_e, W_y, W_Delta.
     let (ou, od, owd, owe, owy) = (0, n, 2 * n, 2 * n + nd, 2 * n + nd + ne);
-    let ns = owy + ny;
-    let (iw_d, iw_r, iu) = (0, 2, 4);
+    let owl = owy + ny;
+    let ns = owl + nl;
+    // Inputs [u_Delta; d; r; u], outputs [y_Delta; z1; z2; z3; e]; u_Delta, y_Delta have k.
+    let (iw_d, iw_r, iu) = (k, k + 2, k + 4);
+    let (nin, nout) = (k + 8, k + 10);
+    let (oz1, oz2, oz3, oe) = (k, k + 2, k + 4, k + 8);
     let mut a = DMatrix::zeros(ns, ns);
-    let mut b = DMatrix::zeros(ns, 8);
-    let mut c = DMatrix::zeros(10, ns);
-    let mut d = DMatrix::zeros(10, 8);
+    let mut b = DMatrix::zeros(ns, nin);
+    let mut c = DMatrix::zeros(nout, ns);
+    let mut d = DMatrix::zeros(nout, nin);
     let cg = &lm.c;
     a.view_mut((ou, ou), (n, n)).copy_from(&lm.a);
     b.view_mut((ou, iu), (n, 4)).copy_from(&lm.b);
@@ -72,33 +132,40 @@ pub fn generalized_plant(lm: &LinearModel, w: &Weights) -> Result<GeneralizedPla
     b.view_mut((od, iw_d), (n, 2)).copy_from(&(&lm.b_d * &wd.d));
     a.view_mut((owd, owd), (nd, nd)).copy_from(&wd.a);
     b.view_mut((owd, iw_d), (nd, 2)).copy_from(&wd.b);
-    // e = W_r r - C x_d - C x_u.
+    // e = W_r r - C x_d - C x_u - u_Delta.
     let mut ce = DMatrix::zeros(2, ns);
     ce.view_mut((0, ou), (2, n)).copy_from(&(-cg));
     ce.view_mut((0, od), (2, n)).copy_from(&(-cg));
-    let mut de = DMatrix::zeros(2, 8);
+    let mut de = DMatrix::zeros(2, nin);
     de.view_mut((0, iw_r), (2, 2)).fill_with_identity();
     de *= w.wr;
+    de.view_mut((0, 0), (2, k))
+        .copy_from(&(-DMatrix::<f64>::identity(2, k)));
     a.view_mut((owe, 0), (ne, ns)).copy_from(&(&we.b * &ce));
     // C x terms of e have no W_e columns, so the W_e block is still zero here.
     a.view_mut((owe, owe), (ne, ne)).copy_from(&we.a);
-    b.view_mut((owe, 0), (ne, 8)).copy_from(&(&we.b * &de));
+    b.view_mut((owe, 0), (ne, nin)).copy_from(&(&we.b * &de));
     a.view_mut((owy, ou), (ny, n)).copy_from(&(&wy.b * cg));
     a.view_mut((owy, owy), (ny, ny)).copy_from(&wy.a);
+    // y_Delta = W_Delta C x_u (5-50).
+    a.view_mut((owl, ou), (nl, n)).copy_from(&(&wdel.b * cg));
+    a.view_mut((owl, owl), (nl, nl)).copy_from(&wdel.a);
+    c.view_mut((0, ou), (k, n)).copy_from(&(&wdel.d * cg));
+    c.view_mut((0, owl), (k, nl)).copy_from(&wdel.c);
     // z1 = W_y C x_u.
-    c.view_mut((0, ou), (2, n)).copy_from(&(&wy.d * cg));
-    c.view_mut((0, owy), (2, ny)).copy_from(&wy.c);
+    c.view_mut((oz1, ou), (2, n)).copy_from(&(&wy.d * cg));
+    c.view_mut((oz1, owy), (2, ny)).copy_from(&wy.c);
     // z2 = W_e e.
-    c.view_mut((2, 0), (2, ns)).copy_from(&(&we.d * &ce));
-    c.view_mut((2, owe), (2, ne)).copy_from(&we.c);
-    d.view_mut((2, 0), (2, 8)).copy_from(&(&we.d * &de));
+    c.view_mut((oz2, 0), (2, ns)).copy_from(&(&we.d * &ce));
+    c.view_mut((oz2, owe), (2, ne)).copy_from(&we.c);
+    d.view_mut((oz2, 0), (2, nin)).copy_from(&(&we.d * &de));
     // z3 = w_u u.
-    d.view_mut((4, iu), (4, 4)).fill_with_identity();
-    d.view_mut((4, iu), (4, 4)).scale_mut(w.wu);
+    d.view_mut((oz3, iu), (4, 4)).fill_with_identity();
+    d.view_mut((oz3, iu), (4, 4)).scale_mut(w.wu);
     // e.
-    c.view_mut((8, 0), (2, ns)).copy_from(&ce);
-    d.view_mut((8, 0), (2, 8)).copy_from(&de);
-    GeneralizedPlant::new(StateSpace::new(a, b, c, d)?, 4, 4, 8, 2)
+    c.view_mut((oe, 0), (2, ns)).copy_from(&ce);
+    d.view_mut((oe, 0), (2, nin)).copy_from(&de);
+    GeneralizedPlant::new(StateSpace::new(a, b, c, d)?, k + 4, 4, k + 8, 2)
 }
 
 /// The coarse plant's torque-to-position model G (D = 0) of a linear model.
@@ -248,6 +315,36 @@ pub fn w_delta() -> Tf {
         50.0,
         2,
     )
+}
+
+/// The robust design's frequency grid: 100 points a decade from 1e-3 rad/s, where mu of (5-52)
+/// has flattened to its DC value, to 1e4 rad/s; enough for the D-step (the K-step's gamma is
+/// the exact norm).
+pub fn dk_grid() -> Vec<f64> {
+    (0..=700)
+        .map(|i| 10f64.powf(-3.0 + 7.0 * i as f64 / 700.0))
+        .collect()
+}
+
+/// The DK-iteration settings of the robust design (thesis 5-4-10) on (5-52), at most
+/// `max_iterations` K-steps.
+///
+/// Each DK step lowers mu by 0.01-0.5 % on this problem (mu is decided at low frequency, where
+/// `mu ~ |W_Delta T| + |W_e S W_r|`, and every D-step lets the next K-step trade a little more
+/// of S for T). K-steps at 1.01 gamma_opt (the nominal design's factor) give back more than
+/// that (measured: mu 0.9965, then 0.9997, and the iteration stops); at 1.001 it descends,
+/// and the fastest controller pole is still the W_d copy at 2000 rad/s, not the near-infinite
+/// pole of the optimum. It stops when mu stops decreasing (a step gains less than 0.01 %).
+pub fn robust_dk_options(max_iterations: usize) -> DkOptions {
+    DkOptions {
+        hinf: HinfOptions {
+            gamma_factor: 1.001,
+            ..HinfOptions::default()
+        },
+        freqs: dk_grid(),
+        max_iterations,
+        rel_tol: 1e-4,
+    }
 }
 
 /// RS test (Skogestad-Postlethwaite eq. (8.128)): the peak over `freqs` of the D-scaled mu upper

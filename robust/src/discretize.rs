@@ -9,7 +9,10 @@
 //!   section 6.2; Van Loan 1978), poles `exp(p T)`, inside the unit disc for Re p < 0.
 //!   The matrix exponential is Higham's (2005) scaling and squaring with the [13/13] Pade
 //!   approximant.
+//! * The check that matters after either: the spectral radius of the discrete loop of the ZOH
+//!   plant and the discrete controller ([`loop_spectral_radius`]).
 
+use crate::linalg::{eigenvalues, EigenError};
 use crate::ss::{ModelError, StateSpace};
 use nalgebra::DMatrix;
 use thiserror::Error;
@@ -121,10 +124,28 @@ pub fn zoh(sys: &StateSpace, ts: f64) -> Result<StateSpace, DiscretizeError> {
     )?)
 }
 
+/// Spectral radius of the discrete loop of a discretized plant `gd` (D = 0, as the ZOH
+/// plant of a strictly proper G) and a discrete controller `kd` in the loop `u = K e`,
+/// `e = r - y` (positive feedback on e, the sign convention of `hinf.rs`): the loop is stable
+/// iff it is < 1.
+pub fn loop_spectral_radius(gd: &StateSpace, kd: &StateSpace) -> Result<f64, EigenError> {
+    // With r = 0: e = -C xg, u = Ck xk + Dk e.
+    let (n, nk) = (gd.nstates(), kd.nstates());
+    let mut a = DMatrix::zeros(n + nk, n + nk);
+    a.view_mut((0, 0), (n, n))
+        .copy_from(&(&gd.a - &gd.b * &kd.d * &gd.c));
+    a.view_mut((0, n), (n, nk)).copy_from(&(&gd.b * &kd.c));
+    a.view_mut((n, 0), (nk, n)).copy_from(&(-(&kd.b * &gd.c)));
+    a.view_mut((n, n), (nk, nk)).copy_from(&kd.a);
+    Ok(eigenvalues(&a)?
+        .iter()
+        .map(|z| z.norm())
+        .fold(0.0, f64::max))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::linalg::eigenvalues;
 
     fn lag(p: f64) -> StateSpace {
         // p / (s + p): unit DC gain.

@@ -285,9 +285,13 @@ pub fn hinf_at(
     })
 }
 
-/// Gamma iteration (bisection on the existence conditions) and the central controller at
-/// `gamma_factor * gamma_opt`, with independent checks on the *original* plant.
-pub fn hinfsyn(p: &GeneralizedPlant, opts: &HinfOptions) -> Result<HinfDesign, SynthesisError> {
+/// Gamma iteration (bisection on the existence conditions): `(lower, upper)`, the largest gamma
+/// found infeasible (or the D11 bound) and the smallest found achievable, `upper - lower <=
+/// rel_tol * upper`.
+pub fn gamma_bracket(
+    p: &GeneralizedPlant,
+    opts: &HinfOptions,
+) -> Result<(f64, f64), SynthesisError> {
     let work = if opts.balance {
         GeneralizedPlant::new(balance(&p.sys).0, p.nw, p.nu, p.nz, p.ny)?
     } else {
@@ -321,6 +325,13 @@ pub fn hinfsyn(p: &GeneralizedPlant, opts: &HinfOptions) -> Result<HinfDesign, S
             lo = mid;
         }
     }
+    Ok((lo, hi))
+}
+
+/// Gamma iteration ([`gamma_bracket`]) and the central controller at
+/// `gamma_factor * gamma_opt`, with independent checks on the *original* plant.
+pub fn hinfsyn(p: &GeneralizedPlant, opts: &HinfOptions) -> Result<HinfDesign, SynthesisError> {
+    let (lo, hi) = gamma_bracket(p, opts)?;
     let gamma = hi * opts.gamma_factor.max(1.0);
     let mut d = hinf_at(p, gamma, opts.balance)?;
     d.gamma_opt = hi;

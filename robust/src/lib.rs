@@ -8,17 +8,19 @@
 //!   normalization of D12/D21 and loop shifting of D22;
 //! - [`discretize`]: Tustin and exact ZOH (Pade [13/13] scaling and squaring);
 //! - [`mu`]: D-scaled mu upper bound for complex (scalar or full) blocks;
+//! - [`dk`]: mu-synthesis by DK-iteration with constant D scales (the robust design);
 //! - [`reduce`]: balanced truncation;
 //! - [`weights`], [`coarse`], [`coarse_sim`], [`plots`]: the coarse stage's design problem on
 //!   fmu-coarse's linearization, its nonlinear closed-loop check, and PNG plots.
 //!
 //! Binaries: `hinfsyn` (any generalized plant JSON -> gamma and controller JSON) and
 //! `coarse_design` (the coarse stage's full design run, writing the controller FMU's
-//! `hinf.json`).
+//! `hinf.json`, or with `--robust` its `hinf_robust.json`).
 
 pub mod coarse;
 pub mod coarse_sim;
 pub mod discretize;
+pub mod dk;
 pub mod hinf;
 pub mod linalg;
 pub mod mu;

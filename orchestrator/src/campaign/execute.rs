@@ -1,6 +1,6 @@
 //! Running a campaign: each run loads its own FMU instances (each FMU unzips into its own
 //! temporary directory) on a worker thread, so runs share nothing; a run that fails is
-//! recorded and the others go on.
+//! recorded and the others go on. A run that a figure draws also records its [`Trace`].
 
 use std::collections::HashMap;
 use std::io::IsTerminal;
@@ -11,6 +11,7 @@ use std::time::{Duration, Instant};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 
+use super::trace::{Trace, Tracer};
 use super::{CampaignError, RunSpec};
 use crate::cli::DEFAULT_STEP;
 use crate::master::{Algorithm, Experiment, ParamSetting, Ports, RunError, Simulation, VarRef};
@@ -18,9 +19,9 @@ use crate::observe::{Observer, Summary, SummaryReport};
 use crate::run::load_components;
 use crate::ssp::SystemDescription;
 
-/// A run's figures.
+/// A run's metrics: the numbers of the report's tables.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Figures {
+pub struct Metrics {
     /// The summary (errors, peak tension, wall time).
     pub summary: SummaryReport,
     /// Largest drum torque |tau_k| commanded by the Controller (N m).
@@ -32,7 +33,7 @@ pub struct Figures {
 /// The coarse position (x_A, y_A) at every communication point (m).
 type CoarsePath = Vec<[f64; 2]>;
 
-/// Why a run has no figures. Kept as text: the underlying errors hold FMU handles and paths of
+/// Why a run has no metrics. Kept as text: the underlying errors hold FMU handles and paths of
 /// the run's temporary directories, and the report only needs their message.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum RunFailure {
@@ -44,16 +45,23 @@ pub enum RunFailure {
     Stopped(String),
 }
 
-/// A run's figures and coarse path, before the twin comparisons.
-type Finished = Result<(Figures, CoarsePath), RunFailure>;
+/// What a run leaves before the twin comparisons.
+#[derive(Debug)]
+struct Done {
+    metrics: Metrics,
+    path: CoarsePath,
+    trace: Option<Trace>,
+}
 
 /// What became of one run.
 #[derive(Debug, Clone)]
 pub struct RunResult {
     /// The run.
     pub spec: RunSpec,
-    /// Its figures, or why it could not be set up or stopped early.
-    pub outcome: Result<Figures, RunFailure>,
+    /// Its metrics, or why it could not be set up or stopped early.
+    pub outcome: Result<Metrics, RunFailure>,
+    /// The outputs its figures draw, if it has figures and succeeded.
+    pub trace: Option<Trace>,
 }
 
 /// Peak torque and, when asked, the coarse position at every communication point.
@@ -106,8 +114,8 @@ impl Observer for Extra {
     }
 }
 
-/// Runs one spec; returns its figures and, if kept, its coarse path.
-fn run_one(ssp: &Path, spec: &RunSpec, cancel: &AtomicBool) -> Finished {
+/// Runs one spec; returns its metrics and, if kept, its coarse path and trace.
+fn run_one(ssp: &Path, spec: &RunSpec, cancel: &AtomicBool) -> Result<Done, RunFailure> {
     let setup = |e: &dyn std::fmt::Display| RunFailure::Setup(e.to_string());
     let system = SystemDescription::load(ssp).map_err(|e| setup(&e))?;
     let mut loaded = HashMap::new();
@@ -136,14 +144,25 @@ fn run_one(ssp: &Path, spec: &RunSpec, cancel: &AtomicBool) -> Finished {
         keep_path: spec.keep_path,
         ..Extra::default()
     };
-    sim.run(&mut [&mut summary, &mut extra], cancel)
+    let traced = !spec.trace.is_empty();
+    let mut tracer = Tracer::new(&spec.trace, sim.steps() + 1);
+    let observers: &mut [&mut dyn Observer] = if traced {
+        &mut [&mut summary, &mut extra, &mut tracer]
+    } else {
+        &mut [&mut summary, &mut extra]
+    };
+    sim.run(observers, cancel)
         .map_err(|e| RunFailure::Stopped(e.to_string()))?;
-    let figures = Figures {
+    let metrics = Metrics {
         summary: summary.report(),
         peak_torque: extra.peak_torque,
         wind_deflection: None,
     };
-    Ok((figures, extra.path))
+    Ok(Done {
+        metrics,
+        path: extra.path,
+        trace: traced.then(|| tracer.into_trace()),
+    })
 }
 
 /// The largest distance between two coarse paths over their common points.
@@ -180,7 +199,7 @@ pub fn run_campaign(
     }
     let ssp: PathBuf = ssp.to_path_buf();
     let began = Instant::now();
-    let done: Vec<(RunSpec, Finished)> = pool.install(|| {
+    let done: Vec<(RunSpec, Result<Done, RunFailure>)> = pool.install(|| {
         runs.into_par_iter()
             .map(|spec| {
                 let outcome = run_one(&ssp, &spec, cancel);
@@ -196,24 +215,32 @@ pub fn run_campaign(
     bar.finish_and_clear();
     let paths: HashMap<&str, &[[f64; 2]]> = done
         .iter()
-        .filter_map(|(s, o)| {
-            o.as_ref()
-                .ok()
-                .map(|(_, p)| (s.name.as_str(), p.as_slice()))
+        .filter_map(|(s, o)| Some((s.name.as_str(), o.as_ref().ok()?.path.as_slice())))
+        .collect();
+    let winds: Vec<Option<f64>> = done
+        .iter()
+        .map(|(spec, outcome)| {
+            let calm = paths.get(spec.calm_twin.as_deref()?)?;
+            Some(deflection(&outcome.as_ref().ok()?.path, calm))
         })
         .collect();
     let results = done
-        .iter()
-        .map(|(spec, outcome)| RunResult {
-            spec: spec.clone(),
-            outcome: outcome.clone().map(|(mut figures, path)| {
-                figures.wind_deflection = spec
-                    .calm_twin
-                    .as_deref()
-                    .and_then(|twin| paths.get(twin))
-                    .map(|calm| deflection(&path, calm));
-                figures
-            }),
+        .into_iter()
+        .zip(winds)
+        .map(|((spec, outcome), wind_deflection)| match outcome {
+            Ok(d) => RunResult {
+                spec,
+                outcome: Ok(Metrics {
+                    wind_deflection,
+                    ..d.metrics
+                }),
+                trace: d.trace,
+            },
+            Err(e) => RunResult {
+                spec,
+                outcome: Err(e),
+                trace: None,
+            },
         })
         .collect();
     Ok((results, began.elapsed()))

@@ -1,19 +1,27 @@
 //! Campaigns: named lists of printer runs (SPEC section 6, issue 9) executed in parallel, each
-//! reduced to its summary figures, and written up as one Markdown report. Only the figures are
-//! kept: a full CSV of a long run is 136 MB, and a campaign has dozens of them.
+//! reduced to its summary metrics, and written up as one Markdown report with PNG figures like
+//! the thesis's. No CSV is kept (a full CSV of a long run is 136 MB, and a campaign has dozens):
+//! only the runs a figure draws keep a decimated trace of the outputs it draws.
 //!
-//! [`catalog`] defines the campaigns, [`execute`] runs them, [`report`] writes `report.md`.
+//! [`catalog`] defines the campaigns' runs and [`gallery`] their figures ([`figure`]);
+//! [`execute`] runs them, recording [`trace`]s; [`report`] writes `report.md` and the figures.
 
 pub mod catalog;
 pub mod execute;
+pub mod figure;
+pub mod gallery;
 pub mod report;
+pub mod trace;
 
 #[cfg(test)]
 mod tests;
 
 pub use catalog::{find, Campaign, RunSpec, CAMPAIGNS};
-pub use execute::{run_campaign, Figures, RunFailure, RunResult};
-pub use report::{write_report, REPORT};
+pub use execute::{run_campaign, Metrics, RunFailure, RunResult};
+pub use figure::Figure;
+pub use gallery::Gallery;
+pub use report::{write_report, FIGURES, REPORT};
+pub use trace::Trace;
 
 use std::path::PathBuf;
 
@@ -37,7 +45,7 @@ pub enum CampaignError {
         /// Rayon's reason.
         cause: rayon::ThreadPoolBuildError,
     },
-    /// The report cannot be written.
+    /// The report or its figures directory cannot be written.
     #[error("{path}: {cause}")]
     Output {
         /// The path.

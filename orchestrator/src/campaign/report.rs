@@ -1,17 +1,22 @@
-//! The campaign report: one table per group of runs with the figures the thesis judges by
+//! The campaign report: one table per group of runs with the metrics the thesis judges by
 //! (max and RMS coarse and nozzle error, share within 1 mm and 5 mm, peak tension and torque),
-//! then "thesis says / we measure" for the rows of SPEC section 6, then each run's settings
-//! (so the seeded misalignments can be read off).
+//! then "thesis says / we measure" for the rows of SPEC section 6, then the figures (PNGs in
+//! `figures/`, each with what it draws and the thesis figure it mirrors), then each run's
+//! settings (so the seeded misalignments can be read off).
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use super::{CampaignError, RunResult};
+use super::catalog::{MISALIGNED_IDENTIFIED, MISALIGNED_NOMINAL};
+use super::figure::Skipped;
+use super::{CampaignError, Figure, Gallery, Metrics, RunResult};
 use crate::observe::ErrorStats;
 
 /// The report's file name in the output directory.
 pub const REPORT: &str = "report.md";
+/// The directory of the figures, next to the report.
+pub const FIGURES: &str = "figures";
 
 fn mm(e: Option<&ErrorStats>, f: impl Fn(&ErrorStats) -> f64) -> String {
     e.map_or_else(|| "-".into(), |e| format!("{:.3}", f(e) * 1e3))
@@ -55,13 +60,13 @@ fn row(r: &RunResult) -> String {
 
 /// The max coarse error of the named run (m), if it succeeded.
 pub fn max_coarse(results: &[RunResult], name: &str) -> Option<f64> {
-    figure(results, name, |f| f.summary.coarse_error.map(|e| e.max))
+    metric(results, name, |f| f.summary.coarse_error.map(|e| e.max))
 }
 
-fn figure(
+fn metric(
     results: &[RunResult],
     name: &str,
-    pick: impl Fn(&super::Figures) -> Option<f64>,
+    pick: impl Fn(&Metrics) -> Option<f64>,
 ) -> Option<f64> {
     results
         .iter()
@@ -98,7 +103,7 @@ fn stage_ratio(results: &[RunResult], from: &str, to: &str) -> String {
 fn group_max(
     results: &[RunResult],
     group: &str,
-    pick: impl Fn(&super::Figures) -> Option<f64>,
+    pick: impl Fn(&Metrics) -> Option<f64>,
 ) -> Option<f64> {
     results
         .iter()
@@ -111,7 +116,32 @@ fn thesis_table(results: &[RunResult]) -> String {
     let opt = |x: Option<f64>, f: &dyn Fn(f64) -> String| {
         x.map_or_else(|| "not run in this campaign".into(), f)
     };
-    let wind = |label: &str| figure(results, &format!("{label} wind"), |f| f.wind_deflection);
+    let wind = |label: &str| metric(results, &format!("{label} wind"), |f| f.wind_deflection);
+    let per_speed = |stage: &str| {
+        let maxima: Vec<String> = ["0.1", "0.3", "0.5"]
+            .iter()
+            .filter_map(|v| {
+                max_coarse(results, &format!("{stage} spiral {v}"))
+                    .map(|e| format!("{v} m/s: max {:.2} mm", e * 1e3))
+            })
+            .collect();
+        if maxima.is_empty() {
+            "not run (or failed) in this campaign".into()
+        } else {
+            maxima.join("; ")
+        }
+    };
+    let both = |from: &str, to: &str| {
+        format!(
+            "robust design: {}. Nominal design: {}",
+            stage_ratio(results, &format!("robust {from}"), &format!("robust {to}")),
+            stage_ratio(
+                results,
+                &format!("nominal {from}"),
+                &format!("nominal {to}")
+            )
+        )
+    };
     let dual: Vec<String> = results
         .iter()
         .filter(|r| r.spec.group.starts_with("dual stage"))
@@ -123,33 +153,36 @@ fn thesis_table(results: &[RunResult]) -> String {
             ))
         })
         .collect();
+    let misaligned = |group: &str| {
+        let worst = |pick: fn(&Metrics) -> Option<f64>| group_max(results, group, pick);
+        match (
+            worst(|f| f.summary.coarse_error.map(|e| e.max)),
+            worst(|f| f.summary.nozzle_error.map(|e| e.max)),
+        ) {
+            (Some(a), Some(b)) => format!("{:.2} / {:.3} mm", a * 1e3, b * 1e3),
+            _ => "not run in this campaign".into(),
+        }
+    };
     let rows = [
         (
             "nominal H-inf only",
             "errors grow after tight curves and with speed",
-            "not available: the Controller ships only the robust design".to_string(),
+            per_speed("nominal hinf"),
         ),
         (
             "robust H-inf only",
             "smoother, error about equal at all speeds",
-            ["0.1", "0.3", "0.5"]
-                .iter()
-                .filter_map(|v| {
-                    max_coarse(results, &format!("hinf spiral {v}"))
-                        .map(|e| format!("{v} m/s: max {:.2} mm", e * 1e3))
-                })
-                .collect::<Vec<_>>()
-                .join("; "),
+            per_speed("robust hinf"),
         ),
         (
             "+ feed-forward",
             "max error about halved",
-            stage_ratio(results, "hinf", "hinf+ff"),
+            both("hinf", "hinf+ff"),
         ),
         (
             "+ PI",
             "further -80 % at 0.1 m/s, -50 % at 0.3 and 0.5 m/s",
-            stage_ratio(results, "hinf+ff", "hinf+ff+pi"),
+            both("hinf+ff", "hinf+ff+pi"),
         ),
         (
             "wind rejection",
@@ -167,11 +200,11 @@ fn thesis_table(results: &[RunResult]) -> String {
         (
             "misalignment",
             "transient, then no serious degradation",
-            opt(
-                group_max(results, "misalignment", |f| {
-                    f.summary.coarse_error.map(|e| e.max)
-                }),
-                &|e| format!("worst max coarse error of 10 set-ups {:.2} mm", e * 1e3),
+            format!(
+                "worst of 10 set-ups, max coarse / nozzle error: nominal anchors (the thesis's \
+                 controller) {}; identified anchors {}",
+                misaligned(MISALIGNED_NOMINAL),
+                misaligned(MISALIGNED_IDENTIFIED)
             ),
         ),
         (
@@ -201,8 +234,40 @@ fn thesis_table(results: &[RunResult]) -> String {
     s
 }
 
+/// A figure and what became of it: its file, or why it was not drawn.
+pub type Drawn<'a> = (&'a Figure, Result<PathBuf, Skipped>);
+
+/// Each drawn figure embedded with what it draws and the thesis figure it mirrors; a line for
+/// each one not drawn.
+fn figures_section(drawn: &[Drawn], not_drawn: &[(&str, &str)]) -> String {
+    let mut s = String::from("\n## Figures\n\n");
+    if drawn.is_empty() {
+        s.push_str("This campaign draws no figures.\n");
+    }
+    for (f, outcome) in drawn {
+        let _ = match outcome {
+            Ok(_) => writeln!(
+                s,
+                "![{}]({FIGURES}/{})\n\n{} Mirrors thesis Fig. {}.\n",
+                f.title, f.file, f.caption, f.thesis
+            ),
+            Err(why) => writeln!(s, "- {} (`{}`) is not drawn: {why}.\n", f.title, f.file),
+        };
+    }
+    for (number, why) in not_drawn {
+        let _ = writeln!(s, "- Fig. {number} is not drawn: {why}.");
+    }
+    s
+}
+
 /// The report as Markdown.
-pub fn to_markdown(campaign: &str, results: &[RunResult], wall: Duration) -> String {
+pub fn to_markdown(
+    campaign: &str,
+    results: &[RunResult],
+    figures: &[Drawn],
+    not_drawn: &[(&str, &str)],
+    wall: Duration,
+) -> String {
     let failed = results.iter().filter(|r| r.outcome.is_err()).count();
     let mut s = format!(
         "# Campaign `{campaign}`\n\n{} runs, {failed} failed, {:.1} s wall time. Errors in mm; \
@@ -231,6 +296,7 @@ pub fn to_markdown(campaign: &str, results: &[RunResult], wall: Duration) -> Str
         "\n## Thesis says / we measure (SPEC section 6)\n\n{}",
         thesis_table(results)
     );
+    s.push_str(&figures_section(figures, not_drawn));
     s.push_str("\n## Settings per run\n\n");
     for r in results {
         let settings: Vec<String> = r
@@ -250,11 +316,14 @@ pub fn to_markdown(campaign: &str, results: &[RunResult], wall: Duration) -> Str
     s
 }
 
-/// Writes `DIR/report.md`.
+/// Draws the figures into `DIR/figures/` and writes `DIR/report.md`. A figure that cannot be
+/// drawn (its runs failed, an output is missing, the file cannot be written) is a line in the
+/// report, never an error: only the report itself must be written.
 pub fn write_report(
     dir: &Path,
     campaign: &str,
     results: &[RunResult],
+    gallery: &Gallery,
     wall: Duration,
 ) -> Result<PathBuf, CampaignError> {
     let output = |path: &Path| {
@@ -262,7 +331,23 @@ pub fn write_report(
         move |cause| CampaignError::Output { path, cause }
     };
     std::fs::create_dir_all(dir).map_err(output(dir))?;
+    let figures = dir.join(FIGURES);
+    let drawn: Vec<Drawn> = gallery
+        .figures
+        .iter()
+        .map(|f| {
+            // A file of an earlier campaign in the same directory must not pass for this one's.
+            let stale = figures.join(&f.file);
+            if stale.exists() {
+                if let Err(e) = std::fs::remove_file(&stale) {
+                    return (f, Err(Skipped::Draw(e)));
+                }
+            }
+            (f, f.draw(&figures, results))
+        })
+        .collect();
     let path = dir.join(REPORT);
-    std::fs::write(&path, to_markdown(campaign, results, wall)).map_err(output(&path))?;
+    let text = to_markdown(campaign, results, &drawn, gallery.not_drawn, wall);
+    std::fs::write(&path, text).map_err(output(&path))?;
     Ok(path)
 }

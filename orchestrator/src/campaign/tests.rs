@@ -1,6 +1,16 @@
-//! The campaign catalog: names, stop times, twins and the seeded misalignments.
+//! The campaign catalog (names, stop times, twins, the seeded misalignments, the controller
+//! variants), the figure gallery against it, and a report whose figures' runs failed.
 
-use super::catalog::{find, RunSpec, CAMPAIGNS};
+use std::time::Duration;
+
+use super::catalog::{
+    find, RunSpec, CAMPAIGNS, DUAL_STAGE, MISALIGNED_IDENTIFIED, MISALIGNED_NOMINAL,
+};
+use super::figure::{Curve, Figure, PanelSpec};
+use super::trace::{Tracer, TIME};
+use super::{write_report, Gallery, Metrics, RunFailure, RunResult, FIGURES};
+use crate::master::Ports;
+use crate::observe::{Observer, Summary};
 
 #[test]
 fn campaigns_have_unique_run_names_and_positive_stop_times() {
@@ -22,9 +32,33 @@ fn campaigns_have_unique_run_names_and_positive_stop_times() {
         }
     }
     assert_eq!(find("quick").unwrap().runs().unwrap().len(), 11);
-    // 3 stages x 4 tracks x 3 speeds, 4 wind runs, 10 set-ups, 1 deflection, 9 dual-stage.
-    assert_eq!(find("thesis").unwrap().runs().unwrap().len(), 60);
+    // 6 stages x 4 tracks x 3 speeds, 4 wind runs, 10 set-ups on the nominal and 10 on the
+    // identified anchors, 1 deflection, 9 dual-stage.
+    assert_eq!(find("thesis").unwrap().runs().unwrap().len(), 106);
     assert!(find("hurricane").is_none());
+}
+
+fn design(run: &RunSpec) -> Option<&str> {
+    run.settings
+        .iter()
+        .find(|(c, v, _)| c == "Controller" && v == "hinf_design")
+        .map(|(_, _, x)| x.as_str())
+}
+
+#[test]
+fn only_the_chapter_6_stages_choose_an_hinf_design() {
+    let quick = find("quick").unwrap().runs().unwrap();
+    assert!(quick.iter().all(|r| design(r).is_none()), "quick sets none");
+    for r in find("thesis").unwrap().runs().unwrap() {
+        let expected = if r.name.starts_with("nominal hinf ") {
+            Some("nominal")
+        } else if r.name.starts_with("robust ") {
+            Some("robust")
+        } else {
+            None
+        };
+        assert_eq!(design(&r), expected, "{}", r.name);
+    }
 }
 
 #[test]
@@ -36,9 +70,156 @@ fn misalignments_are_seeded_and_within_half_a_metre() {
             .map(|(_, _, x)| x.parse().unwrap())
             .collect()
     };
-    let a = offsets(&find("thesis").unwrap().runs().unwrap());
+    let runs = find("thesis").unwrap().runs().unwrap();
+    let group =
+        |g: &str| -> Vec<RunSpec> { runs.iter().filter(|r| r.group == g).cloned().collect() };
+    let a = offsets(&group(MISALIGNED_NOMINAL));
     assert_eq!(a.len(), 80);
-    assert_eq!(a, offsets(&find("thesis").unwrap().runs().unwrap()));
+    // The same ten set-ups under the identification, and the first nine in the dual stage.
+    assert_eq!(a, offsets(&group(MISALIGNED_IDENTIFIED)));
+    assert_eq!(a[..72], offsets(&group(DUAL_STAGE)));
+    // Seeded: the same on every call.
+    assert_eq!(
+        offsets(&runs),
+        offsets(&find("thesis").unwrap().runs().unwrap())
+    );
     assert!(a.iter().all(|x: &f64| x.abs() <= 0.5));
     assert!(a.iter().any(|x| x.abs() > 0.4), "spread over the range");
+}
+
+#[test]
+fn figures_draw_runs_of_their_campaign_and_only_those_runs_keep_a_trace() {
+    for c in CAMPAIGNS {
+        let (runs, gallery) = c.plan().unwrap();
+        assert!(!gallery.figures.is_empty(), "{}", c.name);
+        for (i, f) in gallery.figures.iter().enumerate() {
+            assert!(f.file.ends_with(".png"), "{}", f.file);
+            assert!(
+                gallery.figures[i + 1..].iter().all(|o| o.file != f.file),
+                "{} twice",
+                f.file
+            );
+            for name in f.runs() {
+                let run = runs.iter().find(|r| r.name == name);
+                let run = run.unwrap_or_else(|| panic!("{}: no run {name}", f.file));
+                assert!(f.channels(name).iter().all(|c| run.trace.contains(c)));
+            }
+        }
+        for r in &runs {
+            let drawn = gallery.figures.iter().any(|f| f.runs().contains(&&*r.name));
+            assert_eq!(drawn, !r.trace.is_empty(), "{}", r.name);
+        }
+    }
+    let (runs, gallery) = find("thesis").unwrap().plan().unwrap();
+    // 6-1 to 6-15, 6-17, 8-2 to 8-5; 6-16 is a schematic.
+    assert_eq!(gallery.figures.len(), 20);
+    assert_eq!(gallery.not_drawn[0].0, "6-16");
+    let traced = runs.iter().filter(|r| !r.trace.is_empty()).count();
+    assert!(
+        traced < runs.len() / 2,
+        "{traced} of {} runs traced",
+        runs.len()
+    );
+}
+
+/// A run of `name` with a trace of e_A = t over 1 s, as a campaign run would leave it.
+fn traced_run(name: &str) -> RunResult {
+    let mut out = vec![Ports {
+        real: vec![0.0],
+        real_names: vec!["e_A".into()],
+        ..Ports::default()
+    }];
+    let mut tracer = Tracer::new(&["e_A"], 201);
+    tracer.start(&["Controller".into()], &out).unwrap();
+    for k in 0..=200 {
+        let t = f64::from(k) * 0.005;
+        out[0].real[0] = 1e-3 * t;
+        tracer.record(t, &out).unwrap();
+    }
+    RunResult {
+        spec: spec(name),
+        outcome: Ok(Metrics {
+            summary: Summary::new().report(),
+            peak_torque: 0.0,
+            wind_deflection: None,
+        }),
+        trace: Some(tracer.into_trace()),
+    }
+}
+
+fn spec(name: &str) -> RunSpec {
+    RunSpec {
+        group: "g",
+        name: name.into(),
+        settings: Vec::new(),
+        stop: 1.0,
+        calm_twin: None,
+        keep_path: false,
+        trace: vec!["e_A"],
+    }
+}
+
+/// A figure of `output` of `run` over time.
+fn error_figure(file: &str, run: &str, output: &'static str) -> Figure {
+    Figure {
+        file: file.into(),
+        thesis: "6-2",
+        title: "error".into(),
+        caption: "The error.".into(),
+        panels: vec![PanelSpec {
+            title: String::new(),
+            axes: ("t [s]", "e_A [mm]"),
+            curves: vec![Curve::Trace {
+                label: "e_A".into(),
+                run: run.into(),
+                x: TIME,
+                y: output,
+                scale: 1e3,
+            }],
+            equal_axes: false,
+        }],
+    }
+}
+
+#[test]
+fn a_figure_whose_run_failed_is_a_line_in_the_report_and_the_others_are_drawn() {
+    let dir = tempfile::tempdir().unwrap();
+    let failed = RunResult {
+        spec: spec("bad"),
+        outcome: Err(RunFailure::Setup("unknown variable hinf_design".into())),
+        trace: None,
+    };
+    let results = [traced_run("good"), failed];
+    let gallery = Gallery {
+        figures: vec![
+            error_figure("good.png", "good", "e_A"),
+            error_figure("bad.png", "bad", "e_A"),
+            error_figure("missing.png", "good", "sag_1"),
+        ],
+        not_drawn: &[("6-16", "a schematic")],
+    };
+    // A file of an earlier campaign is not left to pass for this one's.
+    std::fs::create_dir_all(dir.path().join(FIGURES)).unwrap();
+    std::fs::write(dir.path().join(FIGURES).join("bad.png"), b"old").unwrap();
+    let report = write_report(dir.path(), "test", &results, &gallery, Duration::ZERO).unwrap();
+    let text = std::fs::read_to_string(report).unwrap();
+    assert!(text.contains("![error](figures/good.png)"), "{text}");
+    assert!(
+        text.contains("- error (`bad.png`) is not drawn: run(s) bad failed."),
+        "{text}"
+    );
+    assert!(
+        text.contains("- error (`missing.png`) is not drawn: run good has no output sag_1."),
+        "{text}"
+    );
+    assert!(
+        text.contains("- Fig. 6-16 is not drawn: a schematic."),
+        "{text}"
+    );
+    let figures = dir.path().join(FIGURES);
+    assert!(std::fs::read(figures.join("good.png"))
+        .unwrap()
+        .starts_with(b"\x89PNG"));
+    assert!(!figures.join("bad.png").exists());
+    assert!(!figures.join("missing.png").exists());
 }

@@ -2,6 +2,7 @@
 //! `record` at every communication point and `finish` exactly once, also when the run fails,
 //! so whatever was computed reaches the disk.
 
+pub mod chart;
 mod csv;
 mod plots;
 mod progress;

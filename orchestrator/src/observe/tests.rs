@@ -144,8 +144,8 @@ fn no_plots_without_printer_signals() {
 
 #[test]
 fn tick_labels_get_the_decimals_their_spacing_needs() {
-    assert_eq!(super::plots::decimals(10.0), 0);
-    assert_eq!(super::plots::decimals(0.01), 3);
-    assert_eq!(super::plots::decimals(2e-6), 7);
-    assert_eq!(super::plots::decimals(0.0), 1);
+    assert_eq!(super::chart::decimals(10.0), 0);
+    assert_eq!(super::chart::decimals(0.01), 3);
+    assert_eq!(super::chart::decimals(2e-6), 7);
+    assert_eq!(super::chart::decimals(0.0), 1);
 }

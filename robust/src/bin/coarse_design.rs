@@ -3,9 +3,16 @@
 //! 1. Linearizes the coarse plant (fmu-coarse, default parameters, 1 % structural damping) at the
 //!    origin and on the 1 m grid over the 9 m x 6 m site, each at its own pre-tension
 //!    equilibrium.
-//! 2. Builds the generalized plant (5-21) with the weights of SPEC 5 (thesis (5-59)-(5-61), the
-//!    inverse of (5-62), input weight 1e-4 / N m), synthesizes the central controller at
-//!    1.01 gamma_opt, and reports NS, NP, the sensitivity peak and the bandwidth.
+//! 2. Synthesizes the controller, one of two variants:
+//!    - nominal (thesis 5-4-9, the default): the generalized plant (5-21) with the weights of
+//!      SPEC 5 (thesis (5-59)-(5-61), the inverse of (5-62), input weight 1e-4 / N m), central
+//!      controller at 1.01 gamma_opt;
+//!    - robust (`--robust`, thesis 5-4-10): the uncertain plant (5-52) (uncertainty channel
+//!      with W_Delta of (5-45)) with the relaxed W_e of (5-67), by DK-iteration with constant
+//!      D scales (`robust_design::dk`), K-steps at 1.001 gamma_opt; reports every
+//!      iteration's gamma and mu peaks, and ||N22||;
+//!
+//!    and reports NS, NP, the sensitivity peak and the bandwidth.
 //! 3. Computes the output-multiplicative uncertainty bound over the full grid and over the inner
 //!    area (|x| <= 3.5, |y| <= 2), compares it with W_Delta (5-45), and reports RS (mu of
 //!    W T for the 2x2 diagonal uncertainty) for W = W_Delta and for the full-grid bound, and
@@ -15,33 +22,38 @@
 //! 4. Runs the nonlinear plant in closed loop with the discrete controller at the origin and the
 //!    four corners; reports the cable tensions over the grid against `--tension-limit`.
 //! 5. Discretizes the controller for 5 ms (Tustin), checks the discrete loop with the ZOH plant,
-//!    and writes `hinf.json` in the controller FMU's format (fmu-controller `hinf` module).
+//!    and writes `hinf.json` (or `hinf_robust.json`) in the controller FMU's format
+//!    (fmu-controller `hinf` module).
 //!
 //! Options: `--pose X Y` designs at another pose (a controller per region, or one point of a
 //! gain-scheduling grid: SPEC 5 shows one LTI controller cannot be proven robust over the whole
 //! site), `--order R` reduces the controller by balanced truncation, `--plots DIR` draws
 //! sensitivity.png, uncertainty.png, mu.png (RS and RP bounds, Fig. 5-16 style) and
-//! weights.png, `--plant-out` writes the generalized plant.
+//! weights.png (prefixed `robust_` with `--robust`, so both variants' plots can sit side by
+//! side), `--plant-out` writes the generalized plant the controller was synthesized on,
+//! `--dk-iterations N` caps the DK-iteration's K-steps.
 
 use anyhow::{Context, Result};
 use clap::Parser;
-use fmu_coarse::linearize::linearize;
+use fmu_coarse::linearize::{linearize, LinearModel};
 use fmu_coarse::params::Params;
 use fmu_coarse::setup::damped_plant;
 use robust_design::coarse::{
-    generalized_plant, loop_maps, nominal, plant_model, robust_performance, robust_stability,
-    rp_peak, uncertainty_bound, w_delta, weighted_sensitivity, MuPoint, Weights,
+    dk_grid, generalized_plant, loop_maps, nominal, plant_model, robust_dk_options,
+    robust_performance, robust_stability, rp_peak, uncertain_plant, uncertainty_bound, w_delta,
+    weighted_sensitivity, MuPoint, Weights,
 };
 use robust_design::coarse_sim::{nonlinear_run, RunSetup};
-use robust_design::discretize::{tustin, zoh};
-use robust_design::hinf::{hinfsyn, HinfOptions};
+use robust_design::discretize::{loop_spectral_radius, tustin, zoh};
+use robust_design::dk::{closed_loop_responses, dk_iteration, mu_rp, scale_plant, DkDesign};
+use robust_design::hinf::{hinfsyn, HinfDesign, HinfOptions};
 use robust_design::linalg::eigenvalues;
 use robust_design::norm::{freq_response, hinf_norm};
 use robust_design::plots::magnitude_plot;
 use robust_design::reduce::balanced_truncation;
-use robust_design::ss::{lft_lower, matrix_to_rows, PlantFile, StateSpace};
-use serde_json::json;
-use std::path::PathBuf;
+use robust_design::ss::{lft_lower, matrix_to_rows, GeneralizedPlant, PlantFile, StateSpace};
+use serde_json::{json, Value};
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 #[derive(Parser, Debug)]
@@ -56,9 +68,17 @@ struct Args {
     /// Use W_y (5-62) as printed instead of its inverse.
     #[arg(long)]
     wy_as_printed: bool,
-    /// Also write the generalized plant (JSON format of `robust_design::ss`) here.
+    /// Also write the generalized plant the controller was synthesized on (JSON format of
+    /// `robust_design::ss`; with `--robust`, (5-52) with the kept K-step's D scales) here.
     #[arg(long)]
     plant_out: Option<PathBuf>,
+    /// The robust design (thesis 5-4-10): DK-iteration on the uncertain plant (5-52) with
+    /// W_e (5-67), instead of the nominal mixed-sensitivity synthesis on (5-21).
+    #[arg(long)]
+    robust: bool,
+    /// Most K-steps of the DK-iteration (`--robust`).
+    #[arg(long, default_value_t = 30)]
+    dk_iterations: usize,
     /// Reduce the controller to this order by balanced truncation (it must be stable).
     #[arg(long)]
     order: Option<usize>,
@@ -82,19 +102,6 @@ struct Args {
 
 fn spectral_radius(a: &nalgebra::DMatrix<f64>) -> Result<f64> {
     Ok(eigenvalues(a)?.iter().map(|z| z.norm()).fold(0.0, f64::max))
-}
-
-/// The discrete loop of the ZOH plant and the discrete controller (u = K e, e = r - y).
-fn discrete_loop_radius(gd: &StateSpace, kd: &StateSpace) -> Result<f64> {
-    // Closed loop: e = -C xg (r = 0); u = Ck xk + Dk e.
-    let (n, nk) = (gd.nstates(), kd.nstates());
-    let mut a = nalgebra::DMatrix::zeros(n + nk, n + nk);
-    a.view_mut((0, 0), (n, n))
-        .copy_from(&(&gd.a - &gd.b * &kd.d * &gd.c));
-    a.view_mut((0, n), (n, nk)).copy_from(&(&gd.b * &kd.c));
-    a.view_mut((n, 0), (nk, n)).copy_from(&(-(&kd.b * &gd.c)));
-    a.view_mut((n, n), (nk, nk)).copy_from(&kd.a);
-    spectral_radius(&a)
 }
 
 /// The frequency bands (first, last grid frequency, rad/s) where the RP bound is >= 1.
@@ -123,16 +130,60 @@ fn singular_values(m: &nalgebra::DMatrix<nalgebra::Complex<f64>>) -> Vec<f64> {
     s
 }
 
+/// The two designs: which plant, weights and names each uses.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Variant {
+    /// Thesis 5-4-9: (5-21), W_e (5-59), one H-infinity synthesis.
+    Nominal,
+    /// Thesis 5-4-10: (5-52), W_e (5-67), DK-iteration.
+    Robust,
+}
+
+impl Variant {
+    fn weights(self) -> Weights {
+        match self {
+            Variant::Nominal => Weights::spec(),
+            Variant::Robust => Weights::robust(),
+        }
+    }
+    /// The thesis equation of W_e.
+    fn we_equation(self) -> &'static str {
+        match self {
+            Variant::Nominal => "(5-59)",
+            Variant::Robust => "(5-67)",
+        }
+    }
+    fn name(self) -> &'static str {
+        match self {
+            Variant::Nominal => "nominal",
+            Variant::Robust => "robust",
+        }
+    }
+    /// A plot's file: the robust variant's are prefixed so they do not overwrite the nominal's.
+    fn plot(self, dir: &Path, name: &str) -> PathBuf {
+        match self {
+            Variant::Nominal => dir.join(name),
+            Variant::Robust => dir.join(format!("robust_{name}")),
+        }
+    }
+}
+
+/// A log-spaced grid of `n + 1` frequencies from `10^lo` to `10^hi` rad/s.
+fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    (0..=n)
+        .map(|i| 10f64.powf(lo + (hi - lo) * i as f64 / n as f64))
+        .collect()
+}
+
 /// S and T singular values against the NP bound, and the weights (thesis Fig. 5-13 style).
 fn draw_loop_plots(
-    dir: &std::path::Path,
+    dir: &Path,
+    variant: Variant,
     g: &StateSpace,
     k: &StateSpace,
     w: &Weights,
 ) -> Result<()> {
-    let freqs: Vec<f64> = (0..=600)
-        .map(|i| 10f64.powf(-2.0 + 6.0 * i as f64 / 600.0))
-        .collect();
+    let freqs = log_grid(-2.0, 4.0, 600);
     let (s, t) = loop_maps(g, k);
     let mut curves: Vec<(String, Vec<(f64, f64)>)> = vec![
         ("sigma_max(S)".into(), vec![]),
@@ -151,19 +202,19 @@ fn draw_loop_plots(
         curves[4].1.push((f, 1.0 / (w.we.eval(f).norm() * w.wr)));
     }
     magnitude_plot(
-        &dir.join("sensitivity.png"),
-        "nominal loop: S and T",
+        &variant.plot(dir, "sensitivity.png"),
+        &format!("{} design, nominal loop: S and T", variant.name()),
         &curves,
     )?;
     let weights: Vec<(String, Vec<(f64, f64)>)> = [
-        ("|W_e| (5-59)", &w.we),
-        ("|W_d| (5-60)", &w.wd),
-        ("|W_y| (5-62 or its inverse)", &w.wy),
+        (format!("|W_e| {}", variant.we_equation()), &w.we),
+        ("|W_d| (5-60)".into(), &w.wd),
+        ("|W_y| (5-62 or its inverse)".into(), &w.wy),
     ]
     .iter()
     .map(|(name, tf)| {
         (
-            name.to_string(),
+            name.clone(),
             freqs.iter().map(|&f| (f, tf.eval(f).norm())).collect(),
         )
     })
@@ -172,8 +223,121 @@ fn draw_loop_plots(
         freqs.iter().map(|&f| (f, w.wr)).collect(),
     )))
     .collect();
-    magnitude_plot(&dir.join("weights.png"), "weights", &weights)?;
+    magnitude_plot(
+        &variant.plot(dir, "weights.png"),
+        &format!("{} design: weights", variant.name()),
+        &weights,
+    )?;
     Ok(())
+}
+
+/// A synthesized controller and the plant its gamma refers to.
+struct Synthesis {
+    /// Nominal: (5-21); robust: (5-52) scaled with the kept K-step's D.
+    plant: GeneralizedPlant,
+    design: HinfDesign,
+    /// The DK-iteration (robust only).
+    dk: Option<DkDesign>,
+    seconds: f64,
+}
+
+/// The nominal synthesis on (5-21), or the DK-iteration on (5-52) with W_Delta (5-45).
+fn synthesize(
+    variant: Variant,
+    lm: &LinearModel,
+    w: &Weights,
+    dk_iterations: usize,
+) -> Result<Synthesis> {
+    let t0 = Instant::now();
+    let (plant, design, dk) = match variant {
+        Variant::Nominal => {
+            let p = generalized_plant(lm, w)?;
+            let design = hinfsyn(&p, &HinfOptions::default())?;
+            (p, design, None)
+        }
+        Variant::Robust => {
+            let p = uncertain_plant(lm, w, &w_delta())?;
+            let dk = dk_iteration(&p, 2, &robust_dk_options(dk_iterations))
+                .context("DK-iteration on (5-52)")?;
+            for (j, st) in dk.steps.iter().enumerate() {
+                eprintln!(
+                    "DK {j}: d = {:.4?}, gamma = {:.5} (opt {:.5}), constant-D mu bound {:.5} \
+                     at {:.3} rad/s, mu bound (D per frequency) {:.5} at {:.3} rad/s",
+                    st.d,
+                    st.gamma,
+                    st.gamma_opt,
+                    st.scales.peak,
+                    st.scales.peak_frequency,
+                    st.mu_peak.0,
+                    st.mu_peak.1
+                );
+            }
+            let plant = scale_plant(&p, &dk.steps[dk.kept].d);
+            (plant, dk.design.clone(), Some(dk))
+        }
+    };
+    Ok(Synthesis {
+        plant,
+        design,
+        dk,
+        seconds: t0.elapsed().as_secs_f64(),
+    })
+}
+
+/// mu of (5-52) for the written controller (the full or the reduced one): its RP upper bound
+/// with a D per frequency on `dk_grid`, from the D-scaled plant `p` (D commutes with the
+/// structure, so the bound is that of the unscaled N), and ||N22||, the performance channel
+/// [d; r] -> [z1; z2; z3] alone (the thesis's NP figure, 0.2216), which is the closed loop of
+/// (5-21) with the same weights.
+struct WrittenMu {
+    mu: Vec<f64>,
+    n22: f64,
+}
+
+impl WrittenMu {
+    fn new(p: &GeneralizedPlant, nominal: &GeneralizedPlant, k: &StateSpace) -> Result<Self> {
+        let mu = closed_loop_responses(p, k, &dk_grid())?
+            .iter()
+            .map(|m| mu_rp(m, 2))
+            .collect::<Result<_, _>>()?;
+        let n22 = hinf_norm(&lft_lower(nominal, k)?, 1e-6)?.upper;
+        Ok(Self { mu, n22 })
+    }
+}
+
+/// The DK-iteration's figures: every step, the kept one, and those of the written controller.
+fn dk_figures(dk: &DkDesign, written: &WrittenMu) -> Value {
+    let steps: Vec<Value> = dk
+        .steps
+        .iter()
+        .map(|st| {
+            json!({"d": st.d, "gamma_optimal": st.gamma_opt, "gamma_design": st.gamma_design,
+                   "gamma": st.gamma,
+                   "constant_d": st.scales.d, "mu_constant_d": st.scales.peak,
+                   "mu_constant_d_frequency": st.scales.peak_frequency,
+                   "mu_d_per_frequency": st.mu_peak.0,
+                   "mu_d_per_frequency_frequency": st.mu_peak.1})
+        })
+        .collect();
+    let kept = &dk.steps[dk.kept];
+    let (i, peak) = written
+        .mu
+        .iter()
+        .copied()
+        .enumerate()
+        .fold((0, 0.0), |a, (i, v)| if v > a.1 { (i, v) } else { a });
+    json!({
+        "method": format!(
+            "DK-iteration with constant D scales D = diag(d_1, d_2, I), K-steps at {} gamma_opt \
+             (further where the Riccati tests fail that close to the optimum)",
+            robust_dk_options(1).hinf.gamma_factor),
+        "uncertainty_weight": "W_Delta (5-45) on both outputs",
+        "iterations": steps, "kept": dk.kept,
+        "kept_mu_constant_d": kept.scales.peak,
+        "kept_mu_d_per_frequency": kept.mu_peak.0,
+        "mu_rp": peak, "mu_rp_frequency": dk_grid()[i],
+        "n22_norm": written.n22,
+    })
 }
 
 fn main() -> Result<()> {
@@ -187,25 +351,28 @@ fn main() -> Result<()> {
     let [px, py] = [args.pose[0], args.pose[1]];
     let lm0 = linearize(&plant, px, py, params.tau_pre)
         .with_context(|| format!("linearization at ({px}, {py})"))?;
-    let mut weights = Weights::spec();
+    let variant = if args.robust {
+        Variant::Robust
+    } else {
+        Variant::Nominal
+    };
+    let mut weights = variant.weights();
     weights.wu = args.wu;
     if args.wy_as_printed {
         weights.wy = weights.wy.inverse();
     }
-    let p = generalized_plant(&lm0, &weights)?;
+    let syn = synthesize(variant, &lm0, &weights, args.dk_iterations)?;
+    let (p, design) = (&syn.plant, &syn.design);
     if let Some(path) = &args.plant_out {
-        std::fs::write(path, serde_json::to_string(&PlantFile::from_plant(&p))?)?;
+        std::fs::write(path, serde_json::to_string(&PlantFile::from_plant(p))?)?;
     }
-    let t0 = Instant::now();
-    let design = hinfsyn(&p, &HinfOptions::default())?;
-    let t_syn = t0.elapsed().as_secs_f64();
     let g = plant_model(&lm0);
-    let mut reduction = serde_json::Value::Null;
+    let mut reduction = Value::Null;
     let reduced;
     let k = match args.order {
         Some(r) => {
             let red = balanced_truncation(&design.controller, r)?;
-            let cl = lft_lower(&p, &red.sys)?;
+            let cl = lft_lower(p, &red.sys)?;
             let abscissa = robust_design::linalg::spectral_abscissa(&cl.a)?;
             let norm = if abscissa < 0.0 {
                 hinf_norm(&cl, 1e-6)?.upper
@@ -228,7 +395,7 @@ fn main() -> Result<()> {
     let kd = tustin(k, ts)?;
     let gd = zoh(&g, ts)?;
     let rho_k = spectral_radius(&kd.a)?;
-    let rho_loop = discrete_loop_radius(&gd, &kd)?;
+    let rho_loop = loop_spectral_radius(&gd, &kd)?;
     let mut figures = json!({
         "gamma_lower": design.gamma_lower,
         "closed_loop_norm": design.checks.closed_loop_norm,
@@ -243,15 +410,22 @@ fn main() -> Result<()> {
         "controller_fastest_pole": eigenvalues(&k.a)?.iter().map(|z| z.norm()).fold(0.0, f64::max),
         "discrete_controller_spectral_radius": rho_k,
         "discrete_loop_spectral_radius": rho_loop,
-        "synthesis_seconds": t_syn,
+        "synthesis_seconds": syn.seconds,
         "reduction": reduction,
+        "variant": variant.name(),
     });
+    let written_mu = match &syn.dk {
+        Some(dk) => {
+            let w = WrittenMu::new(p, &generalized_plant(&lm0, &weights)?, k)?;
+            figures["dk"] = dk_figures(dk, &w);
+            Some(w)
+        }
+        None => None,
+    };
     if !args.no_grid {
         let t1 = Instant::now();
         // 2000 points over 1e-2 .. 1e4 rad/s: fine enough for the lightly damped cable modes.
-        let freqs: Vec<f64> = (0..=2000)
-            .map(|i| 10f64.powf(-2.0 + 6.0 * i as f64 / 2000.0))
-            .collect();
+        let freqs = log_grid(-2.0, 4.0, 2000);
         let mut full = Vec::new();
         let mut inner = Vec::new();
         let mut full_inner = Vec::new();
@@ -315,7 +489,7 @@ fn main() -> Result<()> {
                     .collect::<Vec<_>>()
             };
             magnitude_plot(
-                &dir.join("uncertainty.png"),
+                &variant.plot(dir, "uncertainty.png"),
                 "output-multiplicative uncertainty (5-42)-(5-44) and W_Delta (5-45)",
                 &[
                     ("bound, full 9 m x 6 m grid".into(), curve(&l_full)),
@@ -332,16 +506,23 @@ fn main() -> Result<()> {
                     .filter(|&(_, v)| v >= 1e-2)
                     .collect()
             };
+            let mut curves = vec![
+                ("RS, inner-area bound".into(), rs_rp(&mu_inner, false)),
+                ("RP, inner-area bound".into(), rs_rp(&mu_inner, true)),
+                ("RS, full-site bound".into(), rs_rp(&mu_full, false)),
+                ("RP, full-site bound".into(), rs_rp(&mu_full, true)),
+                ("1".into(), freqs.iter().map(|&f| (f, 1.0)).collect()),
+            ];
+            if let Some(w) = &written_mu {
+                curves.push((
+                    "RP of (5-52), W_Delta (5-45), [d; r] -> z (the DK objective)".into(),
+                    dk_grid().into_iter().zip(w.mu.iter().copied()).collect(),
+                ));
+            }
             magnitude_plot(
-                &dir.join("mu.png"),
+                &variant.plot(dir, "mu.png"),
                 "mu upper bounds: RS (N11), RP (N, full Delta_P); < 1e-2 not drawn",
-                &[
-                    ("RS, inner-area bound".into(), rs_rp(&mu_inner, false)),
-                    ("RP, inner-area bound".into(), rs_rp(&mu_inner, true)),
-                    ("RS, full-site bound".into(), rs_rp(&mu_full, false)),
-                    ("RP, full-site bound".into(), rs_rp(&mu_full, true)),
-                    ("1".into(), freqs.iter().map(|&f| (f, 1.0)).collect()),
-                ],
+                &curves,
             )?;
         }
         // Direct check on the grid plants themselves: stable, and ||W_e S_p W_r|| per plant.
@@ -382,7 +563,7 @@ fn main() -> Result<()> {
         });
     }
     if let Some(dir) = &args.plots {
-        draw_loop_plots(dir, &g, k, &weights)?;
+        draw_loop_plots(dir, variant, &g, k, &weights)?;
     }
     if !args.no_nonlinear {
         let t2 = Instant::now();
@@ -412,9 +593,21 @@ fn main() -> Result<()> {
         "format": "printer-hinf-controller",
         "version": 1,
         "description": format!(
-            "robust-design coarse_design: generalized plant (5-21) at ({px}, {py}) m, W_e (5-59), W_d (5-60), \
-             W_r = 0.1, W_y = {} (5-62), input weight {:e} per N m; central controller at 1.01 gamma_opt",
-            if args.wy_as_printed { "as printed" } else { "inverse of" }, weights.wu),
+            "robust-design coarse_design, {} design: {} at ({px}, {py}) m, W_e {}, W_d (5-60), \
+             W_r = 0.1, W_y = {} (5-62), input weight {:e} per N m; {}",
+            variant.name(),
+            match variant {
+                Variant::Nominal => "generalized plant (5-21)",
+                Variant::Robust => "uncertain generalized plant (5-52), W_Delta (5-45)",
+            },
+            variant.we_equation(),
+            if args.wy_as_printed { "as printed" } else { "inverse of" }, weights.wu,
+            match variant {
+                Variant::Nominal => "central controller at 1.01 gamma_opt".to_string(),
+                Variant::Robust => format!(
+                    "DK-iteration with constant D scales, central controller at {:.4} gamma_opt of the kept K-step",
+                    design.gamma / design.gamma_opt),
+            }),
         "inputs": [{"name": "e_x", "unit": "m"}, {"name": "e_y", "unit": "m"}],
         "outputs": (1..=4).map(|i| json!({"name": format!("tau_{i}"), "unit": "N.m"})).collect::<Vec<_>>(),
         "continuous": {"a": matrix_to_rows(&k.a), "b": matrix_to_rows(&k.b), "c": matrix_to_rows(&k.c), "d": matrix_to_rows(&k.d)},
