@@ -1,11 +1,12 @@
 //! The plant as the controller believes it to be: the nominal coarse and fine geometry.
 //!
-//! SPEC 2.5: the controller keeps the nominal geometry and never learns the misalignment. So
-//! its constants are the coarse plant's defaults ([`fmu_coarse::params::Params::default`],
-//! turned into anchors and split points by [`fmu_coarse::plant::Plant::undamped`]) and the
-//! fine plant's ([`fmu_fine::params::Params::default`]: the platform's [`Geometry`] and
-//! masses); nothing is retyped here, so a change of a default in a plant is a change of the
-//! controller's model too.
+//! SPEC 2.5: the controller is never told the misalignment. It starts from the nominal
+//! geometry and, with `identify_anchors`, replaces the anchors by their online estimate
+//! ([`crate::anchors`]); everything else stays nominal. Its constants are the coarse plant's
+//! defaults ([`fmu_coarse::params::Params::default`], turned into anchors and split points by
+//! [`fmu_coarse::plant::Plant::undamped`]) and the fine plant's
+//! ([`fmu_fine::params::Params::default`]: the platform's [`Geometry`] and masses); nothing is
+//! retyped here, so a change of a default in a plant is a change of the controller's model too.
 
 use nalgebra::{Matrix2x4, Matrix3, Vector3};
 use printer_physics::cable::{wrench_matrix, xy_rows};
