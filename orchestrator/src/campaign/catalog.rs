@@ -304,6 +304,19 @@ pub const MISALIGNED_NOMINAL: &str =
 pub const MISALIGNED_IDENTIFIED: &str = "misalignment, identified anchors (spiral, 0.5 m/s, 20 s)";
 /// The dual-stage runs with every disturbance.
 pub const DUAL_STAGE: &str = "dual stage (wind, misalignment, deflection)";
+/// The same runs with the controller before the improvements ([`BEFORE`]).
+pub const DUAL_STAGE_BEFORE: &str =
+    "dual stage, the controller before the improvements (wind, misalignment, deflection)";
+
+/// The Controller's settings that undo its improvements over the thesis: the fine PI (7-2)
+/// integrates the error of `do_step`'s inputs, the fine feed-forward is m (a_ref, g), the
+/// coarse terms run on the nominal anchors. The derivative term stays: without it the gains
+/// (8-1) leave the plate slowly unstable (`fmu-fine/tests/pi_step.rs`).
+const BEFORE: [(&str, bool); 3] = [
+    ("fine_pi_sampled", false),
+    ("fine_ff_dynamics", false),
+    ("identify_anchors", false),
+];
 
 /// The ten seeded set-ups of thesis 6-5-2: each anchor offset uniform in +-0.5 m (rounded to
 /// 0.1 mm, so the report's settings reproduce them exactly), as Coarse settings.
@@ -368,16 +381,25 @@ fn thesis() -> Result<Vec<RunSpec>, CampaignError> {
         s,
         stop,
     ));
-    // Every disturbance at once: each run gets one of the seeded set-ups (1 to 9).
-    let mut setup = setups.iter();
-    for kind in &tracks[1..] {
-        for speed in SPEEDS {
-            let name = format!("dual-stage {} {speed}", track_name(*kind));
-            let mut s = base(*kind, speed, DUAL, true);
-            s.push(set("Coarse", "deflection_enabled", true));
-            s.extend(setup.next().into_iter().flatten().cloned());
-            let stop = full_track(&name, *kind, speed)?;
-            runs.push(spec(DUAL_STAGE, name, s, stop));
+    // Every disturbance at once: each run gets one of the seeded set-ups (1 to 9), with the
+    // improved controller (the defaults) and with the controller before the improvements.
+    for (group, prefix, before) in [
+        (DUAL_STAGE, "dual-stage", false),
+        (DUAL_STAGE_BEFORE, "before dual-stage", true),
+    ] {
+        let mut setup = setups.iter();
+        for kind in &tracks[1..] {
+            for speed in SPEEDS {
+                let name = format!("{prefix} {} {speed}", track_name(*kind));
+                let mut s = base(*kind, speed, DUAL, true);
+                s.push(set("Coarse", "deflection_enabled", true));
+                s.extend(setup.next().into_iter().flatten().cloned());
+                if before {
+                    s.extend(BEFORE.iter().map(|(v, x)| set("Controller", v, x)));
+                }
+                let stop = full_track(&name, *kind, speed)?;
+                runs.push(spec(group, name, s, stop));
+            }
         }
     }
     Ok(runs)

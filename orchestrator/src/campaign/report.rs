@@ -8,7 +8,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use super::catalog::{MISALIGNED_IDENTIFIED, MISALIGNED_NOMINAL};
+use super::catalog::{DUAL_STAGE, DUAL_STAGE_BEFORE, MISALIGNED_IDENTIFIED, MISALIGNED_NOMINAL};
 use super::figure::Skipped;
 use super::{CampaignError, Figure, Gallery, Metrics, RunResult};
 use crate::observe::ErrorStats;
@@ -142,17 +142,23 @@ fn thesis_table(results: &[RunResult]) -> String {
             )
         )
     };
-    let dual: Vec<String> = results
-        .iter()
-        .filter(|r| r.spec.group.starts_with("dual stage"))
-        .filter_map(|r| {
-            Some(format!(
-                "{}: {:.2} mm",
-                r.spec.name.trim_start_matches("dual-stage "),
-                r.outcome.as_ref().ok()?.summary.nozzle_error?.max * 1e3
-            ))
-        })
-        .collect();
+    let dual = |group: &str, prefix: &str| -> Vec<String> {
+        results
+            .iter()
+            .filter(|r| r.spec.group == group)
+            .filter_map(|r| {
+                Some(format!(
+                    "{}: {:.2} mm",
+                    r.spec.name.trim_start_matches(prefix),
+                    r.outcome.as_ref().ok()?.summary.nozzle_error?.max * 1e3
+                ))
+            })
+            .collect()
+    };
+    let (improved, before) = (
+        dual(DUAL_STAGE, "dual-stage "),
+        dual(DUAL_STAGE_BEFORE, "before dual-stage "),
+    );
     let misaligned = |group: &str| {
         let worst = |pick: fn(&Metrics) -> Option<f64>| group_max(results, group, pick);
         match (
@@ -220,10 +226,14 @@ fn thesis_table(results: &[RunResult]) -> String {
         (
             "fine stage",
             "<= 1 mm only at 0.1 m/s; <= 5 mm at 0.3; 0.5 not acceptable except the circle",
-            if dual.is_empty() {
+            if improved.is_empty() {
                 "not run in this campaign".into()
             } else {
-                format!("max nozzle error {}", dual.join("; "))
+                format!(
+                    "max nozzle error, improved controller: {}. Before the improvements: {}",
+                    improved.join("; "),
+                    before.join("; ")
+                )
             },
         ),
     ];

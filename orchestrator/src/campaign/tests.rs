@@ -4,7 +4,8 @@
 use std::time::Duration;
 
 use super::catalog::{
-    find, RunSpec, CAMPAIGNS, DUAL_STAGE, MISALIGNED_IDENTIFIED, MISALIGNED_NOMINAL,
+    find, RunSpec, CAMPAIGNS, DUAL_STAGE, DUAL_STAGE_BEFORE, MISALIGNED_IDENTIFIED,
+    MISALIGNED_NOMINAL,
 };
 use super::figure::{Curve, Figure, PanelSpec};
 use super::trace::{Tracer, TIME};
@@ -33,8 +34,9 @@ fn campaigns_have_unique_run_names_and_positive_stop_times() {
     }
     assert_eq!(find("quick").unwrap().runs().unwrap().len(), 11);
     // 6 stages x 4 tracks x 3 speeds, 4 wind runs, 10 set-ups on the nominal and 10 on the
-    // identified anchors, 1 deflection, 9 dual-stage.
-    assert_eq!(find("thesis").unwrap().runs().unwrap().len(), 106);
+    // identified anchors, 1 deflection, 9 dual-stage with the improved controller and 9 with
+    // the one before.
+    assert_eq!(find("thesis").unwrap().runs().unwrap().len(), 115);
     assert!(find("hurricane").is_none());
 }
 
@@ -78,6 +80,7 @@ fn misalignments_are_seeded_and_within_half_a_metre() {
     // The same ten set-ups under the identification, and the first nine in the dual stage.
     assert_eq!(a, offsets(&group(MISALIGNED_IDENTIFIED)));
     assert_eq!(a[..72], offsets(&group(DUAL_STAGE)));
+    assert_eq!(a[..72], offsets(&group(DUAL_STAGE_BEFORE)));
     // Seeded: the same on every call.
     assert_eq!(
         offsets(&runs),
@@ -111,8 +114,9 @@ fn figures_draw_runs_of_their_campaign_and_only_those_runs_keep_a_trace() {
         }
     }
     let (runs, gallery) = find("thesis").unwrap().plan().unwrap();
-    // 6-1 to 6-15, 6-17, 8-2 to 8-5; 6-16 is a schematic.
-    assert_eq!(gallery.figures.len(), 20);
+    // 6-1 to 6-15, 6-17, 8-2 to 8-5, and 8-2 to 8-4 again with the controller before the
+    // improvements; 6-16 is a schematic.
+    assert_eq!(gallery.figures.len(), 23);
     assert_eq!(gallery.not_drawn[0].0, "6-16");
     let traced = runs.iter().filter(|r| !r.trace.is_empty()).count();
     assert!(

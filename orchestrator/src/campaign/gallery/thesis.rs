@@ -219,27 +219,34 @@ pub fn thesis(runs: &[RunSpec]) -> Vec<Figure> {
             ),
         )
     });
-    for (thesis, track, name) in [
-        ("8-2", "circle", "circular"),
-        ("8-3", "square", "square"),
-        ("8-4", "full_story", "full story"),
+    for (prefix, suffix, controller) in [
+        ("dual-stage", "", "the improved controller"),
+        (
+            "before dual-stage",
+            "_before",
+            "the controller before the improvements",
+        ),
     ] {
-        figures.push(Figure {
-            panels: per_speed(&E_B, |s| format!("dual-stage {track} {s}")),
-            ..figure(
-                &format!(
-                    "fig{}_{track}_nozzle_error.png",
-                    thesis.replace("8-", "8-0")
-                ),
-                thesis,
-                &format!("nozzle error, {name} track"),
-                format!(
-                    "Nozzle error e_B of the dual stage (nominal hinf+ff+pi+fine, wind, a \
-                     seeded +-0.5 m misalignment, support deflection) on the {name} track with the 1 mm and 5 mm bands, one \
-                     panel per speed."
-                ),
-            )
-        });
+        for (thesis, track, name) in [
+            ("8-2", "circle", "circular"),
+            ("8-3", "square", "square"),
+            ("8-4", "full_story", "full story"),
+        ] {
+            let number = thesis.replace("8-", "8-0");
+            figures.push(Figure {
+                panels: per_speed(&E_B, |s| format!("{prefix} {track} {s}")),
+                ..figure(
+                    &format!("fig{number}_{track}_nozzle_error{suffix}.png"),
+                    thesis,
+                    &format!("nozzle error, {name} track, {controller}"),
+                    format!(
+                        "Nozzle error e_B of the dual stage with {controller} (wind, a seeded \
+                         +-0.5 m misalignment, support deflection) on the {name} track with the \
+                         1 mm and 5 mm bands, one panel per speed."
+                    ),
+                )
+            });
+        }
     }
     figures.push(Figure {
         panels: per_speed(&PLATFORM_ROTATIONS, |s| format!("dual-stage square {s}")),
