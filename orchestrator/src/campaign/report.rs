@@ -38,7 +38,15 @@ fn row(r: &RunResult) -> String {
         }
     };
     let s = &f.summary;
-    let (a, b) = (s.coarse_error.as_ref(), s.nozzle_error.as_ref());
+    // With the fine stage off the legs pull nothing and the plate sinks under the unit: its
+    // distance from the track is no nozzle error of a controller, so it is not shown.
+    let fine_off = r
+        .spec
+        .settings
+        .iter()
+        .any(|(c, v, x)| c == "Controller" && v == "enable_fine" && x == "false");
+    let b = s.nozzle_error.as_ref().filter(|_| !fine_off);
+    let a = s.coarse_error.as_ref();
     format!(
         "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
         r.spec.name,
@@ -281,8 +289,9 @@ pub fn to_markdown(
     let failed = results.iter().filter(|r| r.outcome.is_err()).count();
     let mut s = format!(
         "# Campaign `{campaign}`\n\n{} runs, {failed} failed, {:.1} s wall time. Errors in mm; \
-         shares are of the nozzle error; tension in N, torque in N m; wind deflection is the \
-         largest distance of the coarse position from the same run without wind (mm).\n",
+         shares are of the nozzle error (shown only where the fine stage is on); tension in N, \
+         torque in N m; wind deflection is the largest distance of the coarse position from the \
+         same run without wind (mm).\n",
         results.len(),
         wall.as_secs_f64()
     );
