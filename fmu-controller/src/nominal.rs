@@ -71,7 +71,7 @@ impl Default for Nominal {
             slack_tension: plant.slack_tension,
             tau_pre: params.tau_pre,
             z_a: params.z_start,
-            platform: fine.geometry(),
+            platform: fine.geometry,
             plate_mass: fine.m_b + 6.0 * fine.m_2,
             g: params.g,
             leg_damping: fine.f_p,

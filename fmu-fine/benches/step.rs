@@ -19,7 +19,7 @@ fn instance(max_substep: f64) -> Instance<FineStage> {
     fmu.set_real(&[substep], &[max_substep]);
     fmu.exit_initialization_mode();
     let params = Params::default();
-    let geometry = params.geometry();
+    let geometry = params.geometry;
     let plant = Plant {
         masses: params.masses(),
         b0: geometry.plate_points_local(),

@@ -61,7 +61,7 @@ impl FineStage {
 fn plant(params: &Params) -> Plant {
     Plant {
         masses: params.masses(),
-        b0: params.geometry().plate_points_local(),
+        b0: params.geometry.plate_points_local(),
         f_p: params.f_p,
     }
 }
@@ -73,10 +73,10 @@ fn plant(params: &Params) -> Plant {
 /// (tests/fmu.rs checks the rest), and zero forces are the fallback if it ever were.
 fn default_leg_forces() -> [f64; 6] {
     let params = Params::default();
-    let geometry = params.geometry();
+    let geometry = &params.geometry;
     let pose = BasePose::default();
-    let nominal = nominal_plate_pose(&geometry, &pose);
-    holding_forces(&plant(&params), &base_points(&geometry, &pose), &nominal)
+    let nominal = nominal_plate_pose(geometry, &pose);
+    holding_forces(&plant(&params), &base_points(geometry, &pose), &nominal)
         .map_or([0.0; 6], Into::into)
 }
 
@@ -156,7 +156,7 @@ impl Model for FineStage {
             .validate()
             .map_err(|e| ModelError::invalid_parameter(e.name, e.why))?;
         self.params = params;
-        self.q = nominal_plate_pose(&params.geometry(), &self.base(v)).into();
+        self.q = nominal_plate_pose(&params.geometry, &self.base(v)).into();
         self.qd = [0.0; 6];
         self.previous_base = None;
         self.base_velocity = [[0.0; 3]; 6];
@@ -165,9 +165,9 @@ impl Model for FineStage {
     }
 
     fn outputs(&mut self, _time: f64, v: &mut Values, _cx: &mut Context) -> Result<(), ModelError> {
-        let geometry = self.params.geometry();
+        let geometry = &self.params.geometry;
         let pose = self.base(v);
-        let a = base_points(&geometry, &pose);
+        let a = base_points(geometry, &pose);
         let (q, qd) = (Vector6::from(self.q), Vector6::from(self.qd));
         let legs = legs(&self.plant(), &a, &q);
         let lengths = legs.lengths;
@@ -182,7 +182,7 @@ impl Model for FineStage {
             v[self.leg_length[i]] = lengths[i];
             v[self.leg_velocity[i]] = rates[i];
         }
-        let relative = relative_pose(&geometry, &pose, &q);
+        let relative = relative_pose(geometry, &pose, &q);
         v[self.stroke] = stroke_exceeded(&self.params, &lengths, &relative);
         Ok(())
     }
@@ -194,9 +194,9 @@ impl Model for FineStage {
         v: &mut Values,
         cx: &mut Context,
     ) -> Result<(), ModelError> {
-        let geometry = self.params.geometry();
+        let geometry = &self.params.geometry;
         let pose = self.base(v);
-        let a = base_points(&geometry, &pose);
+        let a = base_points(geometry, &pose);
         let now = to_arrays(&a);
         if let Some((before, dt)) = self.previous_base {
             self.base_velocity =
@@ -226,7 +226,7 @@ impl Model for FineStage {
         let exceeded = stroke_exceeded(
             &self.params,
             &lengths,
-            &relative_pose(&geometry, &pose, &next.q),
+            &relative_pose(geometry, &pose, &next.q),
         );
         if exceeded && !self.exceeded {
             cx.warning(format_args!(

@@ -12,20 +12,10 @@ use crate::energy::Masses;
 /// Every parameter of the fine plant. Units: m, rad, kg, kg m^2, N s/m, m/s^2, s.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Params {
-    /// Base-plate radius r_A, 0.4 m (Table 4-5).
-    pub r_a: f64,
-    /// Base pair angle sigma_A, pi/3 (Table 4-5).
-    pub sigma_a: f64,
-    /// Printing-unit height h_A, 1.5 m: the base plate sits h_A/2 under the unit's CoM.
-    pub h_a: f64,
-    /// Plate radius r_B, 0.3 r_A = 0.12 m (Table 4-6).
-    pub r_b: f64,
-    /// Plate pair angle sigma_B, 0.1 pi (Table 4-6).
-    pub sigma_b: f64,
-    /// Plate thickness h_B, 0.02 m (SPEC 3; not in the thesis).
-    pub h_b: f64,
-    /// Nominal vertical gap between base and plate attachment points h_AB, 0.18 m (7-3).
-    pub h_ab: f64,
+    /// The platform's dimensions r_A, sigma_A, h_A, r_B, sigma_B, h_B and h_AB, defaults
+    /// [`Geometry::default`]: held whole so that each is defined once, in `printer_physics`, for
+    /// the plant and the controller's nominal model alike.
+    pub geometry: Geometry,
     /// Plate mass m_B, 4 kg.
     pub m_b: f64,
     /// Plate principal inertias about its X_B, Y_B, Z_B axes, 1 kg m^2 each (Table 4-6).
@@ -52,15 +42,8 @@ pub struct Params {
 
 impl Default for Params {
     fn default() -> Self {
-        let g = Geometry::default();
         Params {
-            r_a: g.r_a,
-            sigma_a: g.sigma_a,
-            h_a: g.h_a,
-            r_b: g.r_b,
-            sigma_b: g.sigma_b,
-            h_b: g.h_b,
-            h_ab: g.h_ab,
+            geometry: Geometry::default(),
             m_b: 4.0,
             i_b: [1.0; 3],
             m_1: 0.7,
@@ -105,19 +88,6 @@ fn require(ok: bool, name: &'static str, why: &str) -> Result<(), ParamError> {
 }
 
 impl Params {
-    /// The platform geometry of `printer_physics`.
-    pub fn geometry(&self) -> Geometry {
-        Geometry {
-            r_a: self.r_a,
-            sigma_a: self.sigma_a,
-            h_a: self.h_a,
-            r_b: self.r_b,
-            sigma_b: self.sigma_b,
-            h_b: self.h_b,
-            h_ab: self.h_ab,
-        }
-    }
-
     /// The inertial data the energies need.
     pub fn masses(&self) -> Masses {
         Masses {
@@ -133,11 +103,12 @@ impl Params {
 
     /// Checks every rule; the first broken one is reported with the parameter's name.
     pub fn validate(&self) -> Result<(), ParamError> {
+        let geometry = &self.geometry;
         let positive = [
-            ("r_A", self.r_a),
-            ("h_A", self.h_a),
-            ("r_B", self.r_b),
-            ("h_AB", self.h_ab),
+            ("r_A", geometry.r_a),
+            ("h_A", geometry.h_a),
+            ("r_B", geometry.r_b),
+            ("h_AB", geometry.h_ab),
             ("m_B", self.m_b),
             ("I_Bx", self.i_b[0]),
             ("I_By", self.i_b[1]),
@@ -156,7 +127,7 @@ impl Params {
                 "must be positive and finite",
             )?;
         }
-        let non_negative = [("h_B", self.h_b), ("f_p", self.f_p), ("g", self.g)];
+        let non_negative = [("h_B", geometry.h_b), ("f_p", self.f_p), ("g", self.g)];
         for (name, value) in non_negative {
             require(
                 value.is_finite() && value >= 0.0,
@@ -165,14 +136,18 @@ impl Params {
             )?;
         }
         let pair_limit = 2.0 * std::f64::consts::FRAC_PI_3;
-        for (name, value) in [("sigma_A", self.sigma_a), ("sigma_B", self.sigma_b)] {
+        for (name, value) in [("sigma_A", geometry.sigma_a), ("sigma_B", geometry.sigma_b)] {
             require(
                 value > 0.0 && value < pair_limit,
                 name,
                 "must lie between 0 and 2 pi/3 (the pairs must not overlap)",
             )?;
         }
-        require(self.r_b < self.r_a, "r_B", "must be smaller than r_A")?;
+        require(
+            geometry.r_b < geometry.r_a,
+            "r_B",
+            "must be smaller than r_A",
+        )?;
         require(
             self.leg_length_max.is_finite() && self.leg_length_max > self.leg_length_min,
             "leg_length_max",
@@ -190,7 +165,10 @@ mod tests {
     fn defaults_are_valid_and_bad_values_are_named() {
         assert_eq!(Params::default().validate(), Ok(()));
         let wide = Params {
-            r_b: 0.4,
+            geometry: Geometry {
+                r_b: 0.4,
+                ..Geometry::default()
+            },
             ..Params::default()
         };
         assert_eq!(wide.validate().unwrap_err().name, "r_B");

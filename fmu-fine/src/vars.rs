@@ -4,11 +4,13 @@
 //! `Params::default()`, so the model description and the physics cannot disagree.
 
 use fmi_export::{Declare, RealRef, Values};
+use printer_physics::platform::Geometry;
 use serde::{Deserialize, Serialize};
 
 use crate::params::Params;
 
-/// Handles of every parameter, in the order of [`Params`].
+/// Handles of every parameter, in the order of [`Params`] with its [`Geometry`] spelled out:
+/// one handle per FMI variable, whether or not the field is nested.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub struct ParamRefs {
     r_a: RealRef,
@@ -38,36 +40,46 @@ pub fn declare_params(d: &mut Declare) -> ParamRefs {
         d.parameter_real(name, unit, start, desc)
     };
     ParamRefs {
-        r_a: real("r_A", "m", p.r_a, "base-plate radius (the printing unit's)"),
+        r_a: real(
+            "r_A",
+            "m",
+            p.geometry.r_a,
+            "base-plate radius (the printing unit's)",
+        ),
         sigma_a: real(
             "sigma_A",
             "rad",
-            p.sigma_a,
+            p.geometry.sigma_a,
             "angle between the two base points of a leg pair",
         ),
         h_a: real(
             "h_A",
             "m",
-            p.h_a,
+            p.geometry.h_a,
             "printing-unit height; the base plate is h_A/2 under its centre of mass",
         ),
-        r_b: real("r_B", "m", p.r_b, "moving-plate radius, smaller than r_A"),
+        r_b: real(
+            "r_B",
+            "m",
+            p.geometry.r_b,
+            "moving-plate radius, smaller than r_A",
+        ),
         sigma_b: real(
             "sigma_B",
             "rad",
-            p.sigma_b,
+            p.geometry.sigma_b,
             "angle between the two plate points of a leg pair",
         ),
         h_b: real(
             "h_B",
             "m",
-            p.h_b,
+            p.geometry.h_b,
             "plate thickness; the legs attach to its upper face",
         ),
         h_ab: real(
             "h_AB",
             "m",
-            p.h_ab,
+            p.geometry.h_ab,
             "vertical gap between base and plate attachment points at the nominal pose (7-3)",
         ),
         m_b: real("m_B", "kg", p.m_b, "plate mass"),
@@ -122,13 +134,15 @@ impl ParamRefs {
     /// The parameter values currently in `v`.
     pub fn read(&self, v: &Values) -> Params {
         Params {
-            r_a: v[self.r_a],
-            sigma_a: v[self.sigma_a],
-            h_a: v[self.h_a],
-            r_b: v[self.r_b],
-            sigma_b: v[self.sigma_b],
-            h_b: v[self.h_b],
-            h_ab: v[self.h_ab],
+            geometry: Geometry {
+                r_a: v[self.r_a],
+                sigma_a: v[self.sigma_a],
+                h_a: v[self.h_a],
+                r_b: v[self.r_b],
+                sigma_b: v[self.sigma_b],
+                h_b: v[self.h_b],
+                h_ab: v[self.h_ab],
+            },
             m_b: v[self.m_b],
             i_b: self.i_b.map(|h| v[h]),
             m_1: v[self.m_1],

@@ -17,7 +17,7 @@ fn total_energy_is_conserved_over_five_seconds() {
         f_p: 0.0,
         ..Params::default()
     };
-    let geometry = params.geometry();
+    let geometry = params.geometry;
     let plant = Plant {
         masses: params.masses(),
         b0: geometry.plate_points_local(),

@@ -160,7 +160,7 @@ fn rotation_axes_give_the_dual_number_derivatives_of_q_b() {
 #[test]
 fn point_jacobians_give_the_equations_of_the_energy_derivation() {
     let params = Params::default();
-    let geometry = params.geometry();
+    let geometry = params.geometry;
     let mut r = Stream(0x2545_f491_4f6c_dd1d);
     let deg = 10f64.to_radians();
     let (mut worst_mass, mut worst_bias, mut worst_hold) = (0.0f64, 0.0f64, 0.0f64);

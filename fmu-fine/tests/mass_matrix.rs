@@ -25,7 +25,7 @@ impl Stream {
 #[test]
 fn mass_matrix_is_symmetric_positive_definite_over_the_workspace() {
     let params = Params::default();
-    let geometry = params.geometry();
+    let geometry = params.geometry;
     let plant = Plant {
         masses: params.masses(),
         b0: geometry.plate_points_local(),

@@ -20,7 +20,7 @@ fn body_rate(q: &Vector6<f64>, qd: &Vector6<f64>) -> Vector3<f64> {
 #[test]
 fn massless_legs_follow_newton_euler() {
     let params = Params::default();
-    let geometry = params.geometry();
+    let geometry = params.geometry;
     let inertia = Vector3::new(0.8, 1.1, 1.5);
     let masses = Masses {
         m_1: 0.0,

@@ -32,7 +32,7 @@ struct Loop {
 
 fn setup() -> Loop {
     let params = Params::default();
-    let geometry = params.geometry();
+    let geometry = params.geometry;
     let plant = Plant {
         masses: params.masses(),
         b0: geometry.plate_points_local(),

@@ -10,7 +10,7 @@ use printer_physics::platform::{base_points, nominal_plate_pose, relative_pose, 
 fn plant(params: &Params) -> Plant {
     Plant {
         masses: params.masses(),
-        b0: params.geometry().plate_points_local(),
+        b0: params.geometry.plate_points_local(),
         f_p: params.f_p,
     }
 }
@@ -36,7 +36,7 @@ fn settle(
 fn holding_forces_keep_the_plate_still() {
     let params = Params::default();
     let plant = plant(&params);
-    let geometry = params.geometry();
+    let geometry = params.geometry;
     let pose = BasePose {
         position: Vector3::new(1.0, -0.5, 0.0),
         psi: 0.2,
@@ -80,7 +80,7 @@ fn a_tilted_base_moves_the_equilibrium_with_it() {
     // 0.94 (1 - cos 5 deg) = 3.6 mm higher, tilted by the same 5 degrees.
     let params = Params::default();
     let plant = plant(&params);
-    let geometry = params.geometry();
+    let geometry = params.geometry;
     let level = BasePose::default();
     let tilted = BasePose {
         phi: 5f64.to_radians(),
@@ -145,7 +145,7 @@ fn holding_forces_balance_the_plate_weight_by_newton_euler() {
     // With massless legs the leg forces alone carry the plate: the wrench map (3-63) of the
     // forces from the Lagrangian must be (0, 0, m_B g) and zero moment about the plate centre.
     let params = Params::default();
-    let geometry = params.geometry();
+    let geometry = params.geometry;
     let plant = Plant {
         masses: fmu_fine::energy::Masses {
             m_1: 0.0,

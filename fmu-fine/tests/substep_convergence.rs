@@ -10,7 +10,7 @@ use printer_physics::platform::{base_points, nominal_plate_pose, BasePose};
 #[test]
 fn default_substep_agrees_with_a_ten_times_finer_one() {
     let params = Params::default();
-    let geometry = params.geometry();
+    let geometry = params.geometry;
     let plant = Plant {
         masses: params.masses(),
         b0: geometry.plate_points_local(),

@@ -9,11 +9,14 @@
 //! remark in 3-4-2). Forward kinematics is in [`crate::platform_fk`].
 
 use nalgebra::{Matrix3, Matrix6, RealField, Vector3, Vector6};
+use serde::{Deserialize, Serialize};
 
 use crate::rotation::{q_a, q_b, rot_y, rot_z};
 
 /// Dimensions of the platform (SPEC 3; thesis Tables 4-5, 4-6 and (7-3)), in m and rad.
-#[derive(Clone, Copy, Debug, PartialEq)]
+///
+/// Serializable because the fine plant's parameters hold one and travel in its FMU state.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Geometry {
     /// Base-plate radius r_A (the printing unit's radius), 0.4 m.
     pub r_a: f64,
