@@ -122,10 +122,13 @@ pub struct Params {
 impl Default for Params {
     fn default() -> Self {
         let ea = 60e9 * std::f64::consts::PI * 0.01 * 0.01;
+        // The unit's radius and height are also the platform's base (thesis Table 4-3): one
+        // definition, the fine stage's.
+        let unit = printer_physics::platform::Geometry::default();
         Params {
             m_a: 250.0,
-            r_a: 0.4,
-            h_a: 1.5,
+            r_a: unit.r_a,
+            h_a: unit.h_a,
             rho_c: 1000.0,
             r_c: 0.01,
             e_c: 60e9,
