@@ -12,7 +12,7 @@
 //! * The check that matters after either: the spectral radius of the discrete loop of the ZOH
 //!   plant and the discrete controller ([`loop_spectral_radius`]).
 
-use crate::linalg::{eigenvalues, EigenError};
+use crate::linalg::{spectral_radius, EigenError};
 use crate::ss::{ModelError, StateSpace};
 use nalgebra::DMatrix;
 use thiserror::Error;
@@ -137,15 +137,13 @@ pub fn loop_spectral_radius(gd: &StateSpace, kd: &StateSpace) -> Result<f64, Eig
     a.view_mut((0, n), (n, nk)).copy_from(&(&gd.b * &kd.c));
     a.view_mut((n, 0), (nk, n)).copy_from(&(-(&kd.b * &gd.c)));
     a.view_mut((n, n), (nk, nk)).copy_from(&kd.a);
-    Ok(eigenvalues(&a)?
-        .iter()
-        .map(|z| z.norm())
-        .fold(0.0, f64::max))
+    spectral_radius(&a)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::linalg::eigenvalues;
 
     fn lag(p: f64) -> StateSpace {
         // p / (s + p): unit DC gain.
@@ -198,11 +196,7 @@ mod tests {
         let sys = StateSpace::new(a, rng.matrix(n, 2), rng.matrix(2, n), rng.matrix(2, 2)).unwrap();
         assert!(eigenvalues(&sys.a).unwrap().iter().all(|p| p.re < 0.0));
         for d in [tustin(&sys, 0.005).unwrap(), zoh(&sys, 0.005).unwrap()] {
-            let rmax = eigenvalues(&d.a)
-                .unwrap()
-                .iter()
-                .map(|z| z.norm())
-                .fold(0.0, f64::max);
+            let rmax = spectral_radius(&d.a).unwrap();
             assert!(rmax < 1.0, "discrete pole radius {rmax}");
         }
         assert!(matches!(

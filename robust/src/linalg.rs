@@ -56,6 +56,11 @@ pub fn spectral_abscissa(m: &DMatrix<f64>) -> Result<f64, EigenError> {
         .fold(f64::NEG_INFINITY, f64::max))
 }
 
+/// Largest modulus of the eigenvalues (the spectral radius); `0` for an empty matrix.
+pub fn spectral_radius(m: &DMatrix<f64>) -> Result<f64, EigenError> {
+    Ok(eigenvalues(m)?.iter().map(|z| z.norm()).fold(0.0, f64::max))
+}
+
 /// Largest singular value of a complex matrix, as the square root of the largest eigenvalue of
 /// the smaller Gram matrix (Hermitian QR iteration). nalgebra 0.35's SVD is not used: it
 /// returned factorizations with relative reconstruction errors of 1e-1 on some 22x22 matrices.

@@ -52,6 +52,13 @@ pub fn freq_response(sys: &StateSpace, w: f64) -> Result<DMatrix<Complex<f64>>, 
     Ok(sys.c.map(|v| Complex::new(v, 0.0)) * x + dc)
 }
 
+/// A log-spaced grid of `n + 1` frequencies from `10^lo` to `10^hi` rad/s.
+pub fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    (0..=n)
+        .map(|i| 10f64.powf(lo + (hi - lo) * i as f64 / n as f64))
+        .collect()
+}
+
 /// Largest singular value of G(jw).
 pub fn sigma_max(sys: &StateSpace, w: f64) -> Result<f64, NormError> {
     let g = freq_response(sys, w)?;
