@@ -30,6 +30,16 @@ pub struct NonlinearRun {
     pub converging: bool,
 }
 
+/// The poses a design is checked at in closed loop: the origin it is designed at and the four
+/// corners of the site, the farthest from it (m).
+pub const CHECK_POSES: [[f64; 2]; 5] = [
+    [0.0, 0.0],
+    [4.5, 3.0],
+    [-4.5, 3.0],
+    [-4.5, -3.0],
+    [4.5, -3.0],
+];
+
 /// How a run is made.
 #[derive(Debug, Clone, Copy)]
 pub struct RunSetup {

@@ -188,11 +188,9 @@ impl GeneralizedPlant {
     }
 }
 
-/// Lower linear fractional transformation F_l(P, K): the closed loop from w to z with the
-/// controller K (inputs y, outputs u) in positive feedback `u = K y` (ZDG section 10.1).
-/// Returns `Dimension` if K does not fit, and `Dimension` too if the loop is ill-posed
-/// (I - D_K D22 singular).
-pub fn lft_lower(p: &GeneralizedPlant, k: &StateSpace) -> Result<StateSpace, ModelError> {
+/// Whether controller `k` (inputs y, outputs u) fits the measurement and control channels of
+/// `p`.
+pub fn fits(p: &GeneralizedPlant, k: &StateSpace) -> Result<(), ModelError> {
     if k.ninputs() != p.ny || k.noutputs() != p.nu {
         return Err(ModelError::Dimension(format!(
             "controller is {}x{} (outputs x inputs), plant needs {}x{}",
@@ -202,6 +200,15 @@ pub fn lft_lower(p: &GeneralizedPlant, k: &StateSpace) -> Result<StateSpace, Mod
             p.ny
         )));
     }
+    Ok(())
+}
+
+/// Lower linear fractional transformation F_l(P, K): the closed loop from w to z with the
+/// controller K (inputs y, outputs u) in positive feedback `u = K y` (ZDG section 10.1).
+/// Returns `Dimension` if K does not fit, and `Dimension` too if the loop is ill-posed
+/// (I - D_K D22 singular).
+pub fn lft_lower(p: &GeneralizedPlant, k: &StateSpace) -> Result<StateSpace, ModelError> {
+    fits(p, k)?;
     let (n, nk) = (p.sys.nstates(), k.nstates());
     let (b1, b2, c1, c2) = (p.b1(), p.b2(), p.c1(), p.c2());
     let (d11, d12, d21, d22) = (p.d11(), p.d12(), p.d21(), p.d22());

@@ -10,7 +10,7 @@ use robust_design::coarse::{
     generalized_plant, loop_maps, nominal, plant_model, robust_performance, robust_stability,
     rp_peak, uncertainty_bound, Weights,
 };
-use robust_design::coarse_sim::{nonlinear_run, RunSetup};
+use robust_design::coarse_sim::{nonlinear_run, RunSetup, CHECK_POSES};
 use robust_design::discretize::tustin;
 use robust_design::hinf::{hinfsyn, HinfOptions};
 use robust_design::linalg::eigenvalues;
@@ -68,13 +68,7 @@ fn nominal_design_reproduces_spec_5_and_holds_on_the_nonlinear_plant() {
         duration: 4.0,
         internal_step: params.internal_step,
     };
-    for pose in [
-        [0.0, 0.0],
-        [4.5, 3.0],
-        [-4.5, 3.0],
-        [-4.5, -3.0],
-        [4.5, -3.0],
-    ] {
+    for pose in CHECK_POSES {
         let r = nonlinear_run(&plant, params.tau_pre, &kd, pose, &setup).unwrap();
         assert!(r.converging, "{r:?}");
         assert!(r.late_error < 0.05 * r.initial_error, "{r:?}");

@@ -4,7 +4,7 @@
 use super::DkError;
 use crate::mu::{mu_upper, MuError};
 use crate::norm::{freq_response, NormError};
-use crate::ss::{GeneralizedPlant, ModelError, StateSpace};
+use crate::ss::{fits, GeneralizedPlant, StateSpace};
 use nalgebra::{Complex, DMatrix};
 
 /// The D-scaled mu upper bound (a D per frequency, `mu.rs`) of `n` for `k` scalar blocks and
@@ -31,16 +31,7 @@ pub fn closed_loop_responses(
     k: &StateSpace,
     freqs: &[f64],
 ) -> Result<Vec<DMatrix<Complex<f64>>>, DkError> {
-    if k.ninputs() != p.ny || k.noutputs() != p.nu {
-        return Err(ModelError::Dimension(format!(
-            "controller is {}x{} (outputs x inputs), plant needs {}x{}",
-            k.noutputs(),
-            k.ninputs(),
-            p.nu,
-            p.ny
-        ))
-        .into());
-    }
+    fits(p, k)?;
     let (nw, nz) = (p.nw, p.nz);
     freqs
         .iter()

@@ -5,7 +5,7 @@ use crate::TS;
 use anyhow::Result;
 use fmu_coarse::params::Params;
 use fmu_coarse::plant::Plant;
-use robust_design::coarse_sim::{nonlinear_run, RunSetup};
+use robust_design::coarse_sim::{nonlinear_run, RunSetup, CHECK_POSES};
 use robust_design::ss::StateSpace;
 use serde_json::{json, Value};
 use std::time::Instant;
@@ -20,13 +20,7 @@ pub fn figures(plant: &Plant, params: &Params, kd: &StateSpace) -> Result<Value>
         duration: 8.0,
         internal_step: params.internal_step,
     };
-    for pose in [
-        [0.0, 0.0],
-        [4.5, 3.0],
-        [-4.5, 3.0],
-        [-4.5, -3.0],
-        [4.5, -3.0],
-    ] {
+    for pose in CHECK_POSES {
         let r = nonlinear_run(plant, params.tau_pre, kd, pose, &setup)?;
         runs.push(
             json!({"x": r.x, "y": r.y, "initial_error": r.initial_error, "max_error": r.max_error,
