@@ -31,6 +31,17 @@
 //! a cable and the coarse error on the circle from 0.04 to 0.3 mm: the stiffness term reads
 //! 0.1 mm of span as 270 N. Without connected load cells (tension 0) nothing is identified and
 //! the controller runs on the nominal anchors.
+//!
+//! What it does not model:
+//! - a deflecting support (SPEC 2.5): the anchors then move with the tension, some 35 mm per
+//!   20 kN along the cable at k_b = 5.8e5 N/m, and the estimate of a fixed anchor strays
+//!   across the cables (measured on the square at 0.5 m/s with the thesis campaign's set-up 6:
+//!   up to 0.19 m from the rigid anchor, against 1.4 mm on a rigid support; the nozzle stays
+//!   within 0.53 mm either way, the coarse error grows from 20 to 29 mm);
+//! - the yaw the misalignment brings: the pre-tension balances the forces only (thesis
+//!   4-3 - 4-9, the moment row is implied only while the cable lines meet in one point, as they
+//!   do for the nominal anchors), so under 100 kN near the site's edge the misaligned unit turns
+//!   by up to 0.037 rad and the coarse error reaches 20 mm with the anchors known exactly.
 
 use nalgebra::{Matrix2, Vector2, Vector3};
 use printer_physics::cable::split_point;

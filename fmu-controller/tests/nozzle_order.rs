@@ -132,3 +132,29 @@ fn where_the_inputs_of_do_step_are_those_of_the_outputs_the_sampled_pi_changes_n
     );
     assert_eq!(before.e_a, after.e_a);
 }
+
+#[test]
+fn the_misaligned_anchors_are_identified_from_the_load_cells() {
+    // The anchors of the misaligned test above, the support rigid: 40 s of the square at
+    // 0.5 m/s turn every cable far enough for both components of each offset.
+    let mut p = fmu_coarse::params::Params::default();
+    (p.anchor_dx[0], p.anchor_dy[1]) = (0.2, -0.2);
+    (p.anchor_dx[2], p.anchor_dy[3]) = (0.1, 0.1);
+    let truth = [(0.2, 0.0), (0.0, -0.2), (0.1, 0.0), (0.0, 0.1)];
+    let mut c = improved(0.0);
+    let run = nozzle_loop_in(&mut c, Coarse::with(p), SECONDS, Order::GaussSeidel);
+    let mut worst: f64 = 0.0;
+    for (i, (dx, dy)) in truth.iter().enumerate() {
+        let found = (
+            c.get(&format!("anchor_dx_hat_{}", i + 1)),
+            c.get(&format!("anchor_dy_hat_{}", i + 1)),
+        );
+        worst = worst.max((found.0 - dx).hypot(found.1 - dy));
+    }
+    println!(
+        "identified anchors: worst miss {worst:.3e} m; e_A {:.3e} m",
+        run.e_a
+    );
+    // Measured: 0.25 mm after 40 s.
+    assert!(worst < 1e-3, "{worst}");
+}
