@@ -41,7 +41,12 @@
 //! - the yaw the misalignment brings: the pre-tension balances the forces only (thesis
 //!   4-3 - 4-9, the moment row is implied only while the cable lines meet in one point, as they
 //!   do for the nominal anchors), so under 100 kN near the site's edge the misaligned unit turns
-//!   by up to 0.037 rad and the coarse error reaches 20 mm with the anchors known exactly.
+//!   by up to 0.037 rad and the coarse error reaches 20 mm with the anchors known exactly. No
+//!   pre-tension can avoid that turn: for that set-up the tensions free of net force and yaw
+//!   moment at a level unit (the null space of the planar rows (4-5)) have mixed signs at
+//!   (0, 0), (0, 3), (-3, 3), (3, -3) and (2, 1), so no taut set of cables holds it level. A
+//!   feed-forward spanned at the turned pose is the way on; spanning it at the measured yaw
+//!   (tried) closes a fast loop through the yaw and made the square at 0.5 m/s unstable.
 
 use nalgebra::{Matrix2, Vector2, Vector3};
 use printer_physics::cable::split_point;
