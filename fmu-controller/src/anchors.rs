@@ -37,16 +37,16 @@
 //!   20 kN along the cable at k_b = 5.8e5 N/m, and the estimate of a fixed anchor strays
 //!   across the cables (measured on the square at 0.5 m/s with the thesis campaign's set-up 6:
 //!   up to 0.19 m from the rigid anchor, against 1.4 mm on a rigid support; the nozzle stays
-//!   within 0.53 mm either way, the coarse error grows from 20 to 29 mm);
+//!   within 0.53 mm either way, the coarse error grows from 5.3 to 20 mm);
 //! - the yaw the misalignment brings: the pre-tension balances the forces only (thesis
 //!   4-3 - 4-9, the moment row is implied only while the cable lines meet in one point, as they
 //!   do for the nominal anchors), so under 100 kN near the site's edge the misaligned unit turns
-//!   by up to 0.037 rad and the coarse error reaches 20 mm with the anchors known exactly. No
-//!   pre-tension can avoid that turn: for that set-up the tensions free of net force and yaw
-//!   moment at a level unit (the null space of the planar rows (4-5)) have mixed signs at
-//!   (0, 0), (0, 3), (-3, 3), (3, -3) and (2, 1), so no taut set of cables holds it level. A
-//!   feed-forward spanned at the turned pose is the way on; spanning it at the measured yaw
-//!   (tried) closes a fast loop through the yaw and made the square at 0.5 m/s unstable.
+//!   by up to 0.037 rad. No pre-tension can avoid that turn: for that set-up the tensions free
+//!   of net force and yaw moment at a level unit (the null space of the planar rows (4-5))
+//!   have mixed signs at (0, 0), (0, 3), (-3, 3), (3, -3) and (2, 1), so no taut set of cables
+//!   holds it level. The feed-forward spans its cables at the unit's slow yaw instead
+//!   ([`crate::feedforward`]: 20 mm of coarse error spanned level, 5.3 mm at the slow yaw,
+//!   the anchors known exactly).
 
 use nalgebra::{Matrix2, Vector2, Vector3};
 use printer_physics::cable::split_point;

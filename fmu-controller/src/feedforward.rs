@@ -47,6 +47,20 @@
 //!   stiffness range for g = 0.25. Measured maximum coarse errors (PI + feed-forward, no wind,
 //!   all four tracks at 0.1 and 0.5 m/s): 0.11-0.91 mm with g = 0.25 except the full story at
 //!   0.5 m/s (1.8 mm); 0.26-2.0 mm with g = 0 (reference angles, a pure feed-forward).
+//!
+//! # The pose it spans at: the unit's slow yaw
+//!
+//! The reference is level, but a unit on misaligned anchors is not: no taut set of cables
+//! holds it level there ([`crate::anchors`]), and under 100 kN near the site's edge it turns
+//! by up to 0.037 rad, which moves the split points 1.2 m x 0.037 = 44 mm. Spanned at a level
+//! unit the stiffness term then holds the drums where a level unit would be held (measured on
+//! the square at 0.5 m/s, the thesis campaign's set-up 6, the anchors known exactly: 20 mm of
+//! coarse error). So the term spans the cables at the measured yaw, low-pass filtered with
+//! time constant `ff_yaw_filter` (default [`FF_YAW_FILTER`]): the unit's yaw follows the
+//! tensions, the tensions follow the term, and through the unfiltered attitude that loop is
+//! fast (measured on that run: 258 mm spanned at the measured attitude unfiltered, 156 mm with
+//! a 0.1 s filter, 3.8 mm with 0.3 s, 5.3 mm with 1 s, 10.7 mm with 3 s; 0 spans at a level
+//! unit, as (5-76)). The default stays a factor of ten away from the filter that fails.
 
 use nalgebra::{Matrix3, Vector2, Vector4};
 use printer_physics::catenary::{self, Catenary};
@@ -58,6 +72,8 @@ use crate::trajectory::Sample;
 pub const FF_LOOKAHEAD: f64 = 0.005;
 /// Default of `ff_stiffness_gain` (see the module doc).
 pub const FF_STIFFNESS_GAIN: f64 = 0.25;
+/// Default of `ff_yaw_filter` \[s\] (see the module doc).
+pub const FF_YAW_FILTER: f64 = 1.0;
 
 /// Why the feed-forward cannot be computed.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
@@ -92,13 +108,19 @@ pub fn drum_reference(nominal: &Nominal, sample: &Sample) -> (Vector4<f64>, Vect
     (rate, accel)
 }
 
-/// The net horizontal pull L-hat^T H of the four catenaries spanned to the reference pose of
-/// `sample` with drum angles `phi` \[N\]. A slack cable pulls 0.
-pub fn cable_force(nominal: &Nominal, sample: &Sample, phi: &[f64; 4]) -> Vector2<f64> {
+/// The net horizontal pull L-hat^T H of the four catenaries spanned to the reference position
+/// of `sample`, the unit turned by `rotation`, with drum angles `phi` \[N\]. A slack cable
+/// pulls 0.
+pub fn cable_force(
+    nominal: &Nominal,
+    sample: &Sample,
+    phi: &[f64; 4],
+    rotation: &Matrix3<f64>,
+) -> Vector2<f64> {
     let p = nominal.reference_pose(sample.pos.x, sample.pos.y);
-    let l = nominal.l_hat_t(&p, &Matrix3::identity());
+    let l = nominal.l_hat_t(&p, rotation);
     let h = Vector4::from_fn(|i, _| {
-        let span = (p + nominal.c0[i] - nominal.anchors[i]).norm();
+        let span = (p + rotation * nominal.c0[i] - nominal.anchors[i]).norm();
         let length = nominal.l_0 - nominal.r_m * phi[i];
         match catenary::solve(span, length, &nominal.cable, nominal.slack_tension) {
             Catenary::Taut(s) => s.h,
@@ -110,12 +132,14 @@ pub fn cable_force(nominal: &Nominal, sample: &Sample, phi: &[f64; 4]) -> Vector
 
 /// tau_ff of (5-76) [N m] for the reference `sample`, measured wind force `wind` \[N\], and the
 /// stiffness term K evaluated at the reference `ahead` with drum angles `phi` \[rad\] (the
-/// caller predicts both to the same instant inside the hold interval, see the module doc).
+/// caller predicts both to the same instant inside the hold interval, see the module doc),
+/// with the unit turned by `rotation` (its slow yaw, see the module doc).
 pub fn feed_forward(
     nominal: &Nominal,
     (sample, ahead): (&Sample, &Sample),
     (phi, gain): (&[f64; 4], f64),
     wind: &Vector2<f64>,
+    rotation: &Matrix3<f64>,
 ) -> Result<Vector4<f64>, FeedForwardError> {
     let p = nominal.reference_pose(sample.pos.x, sample.pos.y);
     let l = nominal.l_hat_t(&p, &Matrix3::identity());
@@ -125,7 +149,7 @@ pub fn feed_forward(
     };
     let gram_inv = (l * l.transpose()).try_inverse().ok_or(singular)?;
     let needed = sample.acc * nominal.m_a - wind;
-    let stiffness = needed - cable_force(nominal, ahead, phi);
+    let stiffness = needed - cable_force(nominal, ahead, phi, rotation);
     let tension = l.transpose() * (gram_inv * (needed + stiffness * gain));
     let (rate, accel) = drum_reference(nominal, sample);
     Ok(tension * nominal.r_m + accel * nominal.i_m + rate * nominal.f_m)
@@ -163,8 +187,15 @@ mod tests {
         let n = Nominal::default();
         let s = at(1.5, -2.0, Vector2::zeros(), Vector2::zeros());
         let phi = holding_angles(&n, 1.5, -2.0, Vector2::zeros());
-        assert!(cable_force(&n, &s, &phi).norm() < 1e-6);
-        let tau = feed_forward(&n, (&s, &s), (&phi, 1.0), &Vector2::zeros()).unwrap();
+        assert!(cable_force(&n, &s, &phi, &Matrix3::identity()).norm() < 1e-6);
+        let tau = feed_forward(
+            &n,
+            (&s, &s),
+            (&phi, 1.0),
+            &Vector2::zeros(),
+            &Matrix3::identity(),
+        )
+        .unwrap();
         assert!(tau.amax() < 1e-6, "{tau}");
     }
 
@@ -177,7 +208,7 @@ mod tests {
         let (_, accel) = drum_reference(&n, &s);
         let l = n.l_hat_t(&n.reference_pose(0.5, 1.0), &Matrix3::identity());
         let net = |phi: &[f64; 4]| {
-            let tau = feed_forward(&n, (&s, &s), (phi, 1.0), &wind).unwrap();
+            let tau = feed_forward(&n, (&s, &s), (phi, 1.0), &wind, &Matrix3::identity()).unwrap();
             l * (tau - accel * n.i_m) / n.r_m
         };
         // Cables already holding it: the command is the force M_p a - f itself, and with the

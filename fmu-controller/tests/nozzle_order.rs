@@ -35,9 +35,15 @@ fn before() -> Fmu<Controller> {
 /// The improved controller on the square at 0.5 m/s, cancelling `f_p` [N s/m] of the legs'
 /// damping from the base's motion.
 fn improved(f_p: f64) -> Fmu<Controller> {
+    improved_with(&[("f_p_ff_B", f_p)])
+}
+
+/// The improved controller on the square at 0.5 m/s with the real parameters `settings`.
+fn improved_with(settings: &[(&str, f64)]) -> Fmu<Controller> {
     let mut c = Fmu::<Controller>::new(None);
     assert_eq!(c.set_string("trajectory", "square"), Status::Ok);
-    assert_eq!(c.set(&[("speed", 0.5), ("f_p_ff_B", f_p)]), Status::Ok);
+    assert_eq!(c.set(&[("speed", 0.5)]), Status::Ok);
+    assert_eq!(c.set(settings), Status::Ok);
     assert!(c.initialize() <= Status::Warning, "{}", c.log.text());
     c
 }
@@ -134,7 +140,7 @@ fn where_the_inputs_of_do_step_are_those_of_the_outputs_the_sampled_pi_changes_n
 }
 
 #[test]
-fn the_misaligned_anchors_are_identified_from_the_load_cells() {
+fn the_misaligned_anchors_are_identified_and_the_feed_forward_follows_the_yaw() {
     // The anchors of the misaligned test above, the support rigid: 40 s of the square at
     // 0.5 m/s turn every cable far enough for both components of each offset.
     let mut p = fmu_coarse::params::Params::default();
@@ -157,4 +163,18 @@ fn the_misaligned_anchors_are_identified_from_the_load_cells() {
     );
     // Measured: 0.25 mm after 40 s.
     assert!(worst < 1e-3, "{worst}");
+    // The unit turns on these anchors; spanned at a level unit the feed-forward holds it off
+    // the track (ff_yaw_filter = 0), spanned at its slow yaw (the default) much less.
+    let mut level = improved_with(&[("ff_yaw_filter", 0.0)]);
+    let mut p = fmu_coarse::params::Params::default();
+    (p.anchor_dx[0], p.anchor_dy[1]) = (0.2, -0.2);
+    (p.anchor_dx[2], p.anchor_dy[3]) = (0.1, 0.1);
+    let flat = nozzle_loop_in(&mut level, Coarse::with(p), SECONDS, Order::GaussSeidel);
+    println!(
+        "coarse error after 10 s: {:.3e} m at the slow yaw, {:.3e} m level",
+        run.e_a_late, flat.e_a_late
+    );
+    // Measured: 1.28 mm against 6.75 mm.
+    assert!(run.e_a_late < 2e-3, "{}", run.e_a_late);
+    assert!(flat.e_a_late > 3.0 * run.e_a_late, "{}", flat.e_a_late);
 }

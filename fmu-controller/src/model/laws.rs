@@ -8,7 +8,7 @@
 //! outputs at t + h), which is why the fine PI integrates the error kept from `outputs`
 //! instead (`fine_pi_sampled`, in [`crate::model`]).
 
-use nalgebra::{Vector2, Vector3, Vector4, Vector6};
+use nalgebra::{Rotation3, Vector2, Vector3, Vector4, Vector6};
 use printer_physics::rotation::q_a;
 
 use crate::feedforward::{feed_forward, FeedForwardError};
@@ -121,6 +121,8 @@ pub struct Settings {
     pub fine_dynamics: bool,
     /// The coarse terms run on the identified anchors ([`crate::anchors`]).
     pub identify_anchors: bool,
+    /// Time constant of the yaw the feed-forward spans at \[s\] (0: level).
+    pub ff_yaw_filter: f64,
 }
 
 /// Everything one evaluation finds.
@@ -156,6 +158,8 @@ pub struct Laws<'a> {
     pub fine_pi: &'a Pi<6>,
     /// H-infinity controller, when on.
     pub hinf: Option<&'a Hinf>,
+    /// The yaw the feed-forward spans the cables at \[rad\].
+    pub yaw: f64,
 }
 
 impl Laws<'_> {
@@ -203,7 +207,14 @@ impl Laws<'_> {
             let ahead = self.trajectory.sample(t + s.ff_lookahead);
             let phi: [f64; 4] =
                 std::array::from_fn(|i| m.drum_angle[i] + s.ff_lookahead * m.drum_rate[i]);
-            feed_forward(n, (&reference, &ahead), (&phi, s.ff_gain), &m.wind)?
+            let turn = Rotation3::from_axis_angle(&Vector3::z_axis(), self.yaw);
+            feed_forward(
+                n,
+                (&reference, &ahead),
+                (&phi, s.ff_gain),
+                &m.wind,
+                turn.matrix(),
+            )?
         } else {
             Vector4::zeros()
         };

@@ -21,7 +21,7 @@ use printer_physics::rotation::q_a;
 use serde::{Deserialize, Serialize};
 
 use crate::anchors::{AnchorEstimate, CableReading, PRIOR_SD};
-use crate::feedforward::{FF_LOOKAHEAD, FF_STIFFNESS_GAIN};
+use crate::feedforward::{FF_LOOKAHEAD, FF_STIFFNESS_GAIN, FF_YAW_FILTER};
 use crate::fine::{base_pose, KD_DEFAULT};
 use crate::hinf::{self, Hinf};
 use crate::nominal::Nominal;
@@ -111,6 +111,9 @@ pub struct Controller {
     reported: bool,
     /// The anchors as identified so far (nominal unless `identify_anchors`).
     anchors: AnchorEstimate,
+    /// The unit's yaw psi_A low-pass filtered over `ff_yaw_filter` \[rad\]: the pose the
+    /// feed-forward spans the cables at ([`crate::feedforward`]).
+    yaw: f64,
     /// Constant (the nominal plant): rebuilt rather than stored in snapshots.
     #[serde(skip)]
     nominal: Nominal,
@@ -148,6 +151,7 @@ impl Controller {
             coarse_pi: &self.coarse_pi,
             fine_pi: &self.fine_pi,
             hinf: self.hinf.as_ref(),
+            yaw: self.yaw,
         };
         laws.evaluate(time - self.start_time, &self.measured(v))
             .map_err(ModelError::new)
@@ -217,6 +221,7 @@ impl Model for Controller {
             fine_damping: 0.0,
             fine_dynamics: true,
             identify_anchors: true,
+            ff_yaw_filter: FF_YAW_FILTER,
         };
         Controller {
             vars,
@@ -230,6 +235,7 @@ impl Model for Controller {
             base: BaseHistory::default(),
             reported: false,
             anchors: AnchorEstimate::new(PRIOR_SD),
+            yaw: 0.0,
             nominal,
         }
     }
@@ -247,6 +253,7 @@ impl Model for Controller {
         self.coarse_pi = checked.coarse_pi;
         self.fine_pi = checked.fine_pi;
         self.anchors = checked.anchors;
+        self.yaw = 0.0;
         self.hinf = if self.settings.hinf {
             let bad = |e| ModelError::invalid_parameter("hinf_design", e);
             let choice: hinf::Choice = v.string(p.hinf_design).parse().map_err(bad)?;
@@ -272,6 +279,11 @@ impl Model for Controller {
     }
 
     fn outputs(&mut self, time: f64, v: &mut Values, _cx: &mut Context) -> Result<(), ModelError> {
+        if self.issued.is_none() && self.settings.ff_yaw_filter > 0.0 {
+            // The filter starts where the unit is: its start equilibrium turns it a little
+            // when the anchors are misaligned.
+            self.yaw = self.measured(v).angles[2];
+        }
         if self.settings.identify_anchors && self.issued.is_none() {
             // The first command already spans the cables from measured anchors (without it,
             // on the worst misaligned set-up: a 32 mm coarse and 5 mm nozzle kick in the
@@ -328,6 +340,11 @@ impl Model for Controller {
         if self.settings.identify_anchors {
             let reading = cable_reading(&self.measured(v));
             self.anchors.update(&self.nominal, &reading);
+        }
+        let filter = self.settings.ff_yaw_filter;
+        if filter > 0.0 {
+            let psi = self.measured(v).angles[2];
+            self.yaw += (h / filter).min(1.0) * (psi - self.yaw);
         }
         if self.settings.fine {
             let error = match self.issued {

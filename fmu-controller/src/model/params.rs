@@ -5,7 +5,7 @@ use fmi_export::{BoolRef, Declare, RealRef, StrRef};
 use serde::{Deserialize, Serialize};
 
 use crate::anchors::PRIOR_SD;
-use crate::feedforward::{FF_LOOKAHEAD, FF_STIFFNESS_GAIN};
+use crate::feedforward::{FF_LOOKAHEAD, FF_STIFFNESS_GAIN, FF_YAW_FILTER};
 use crate::fine::{KD_DEFAULT, KI_8_1, KP_8_1};
 use crate::nominal::Nominal;
 use crate::trajectory::limits::{MAX_SPEED, MIN_SPEED};
@@ -57,6 +57,8 @@ pub struct Params {
     pub identify_anchors: BoolRef,
     /// anchor_prior_sd.
     pub anchor_prior_sd: RealRef,
+    /// ff_yaw_filter.
+    pub ff_yaw_filter: RealRef,
 }
 
 /// Declares every parameter.
@@ -210,6 +212,13 @@ pub fn declare_params(d: &mut Declare, nominal: &Nominal) -> Params {
         "standard deviation per axis of the anchors' misalignment the identification starts \
          from (the set-up's tolerance)",
     );
+    let ff_yaw_filter = d.parameter_real(
+        "ff_yaw_filter",
+        "s",
+        FF_YAW_FILTER,
+        "feed-forward stiffness term spans the cables at the unit's measured yaw low-pass \
+         filtered with this time constant (0: at a level unit, as 5-76)",
+    );
     Params {
         trajectory,
         speed,
@@ -230,5 +239,6 @@ pub fn declare_params(d: &mut Declare, nominal: &Nominal) -> Params {
         fine_dynamics,
         identify_anchors,
         anchor_prior_sd,
+        ff_yaw_filter,
     }
 }

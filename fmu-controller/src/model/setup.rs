@@ -180,6 +180,12 @@ pub fn check_parameters(p: &Params, v: &Values) -> Result<Checked, ModelError> {
         "m_ff_B",
         "must be zero or positive and finite",
     )?;
+    let ff_yaw_filter = v[p.ff_yaw_filter];
+    require(
+        ff_yaw_filter >= 0.0 && ff_yaw_filter.is_finite(),
+        "ff_yaw_filter",
+        "must be zero or positive and finite",
+    )?;
     let prior_sd = v[p.anchor_prior_sd];
     require(
         prior_sd > 0.0 && prior_sd.is_finite(),
@@ -210,6 +216,7 @@ pub fn check_parameters(p: &Params, v: &Values) -> Result<Checked, ModelError> {
             fine_damping,
             fine_dynamics: v[p.fine_dynamics],
             identify_anchors: v[p.identify_anchors],
+            ff_yaw_filter,
         },
         anchors: AnchorEstimate::new(prior_sd),
         coarse_pi: Pi::new(

@@ -262,6 +262,9 @@ pub struct NozzleRun {
     /// Largest nozzle error after the first second [m] (past the start transient of a
     /// misaligned plant, which starts away from its equilibrium).
     pub e_b_late: f64,
+    /// Largest coarse error after the first ten seconds [m] (past that transient and the
+    /// anchors' identification).
+    pub e_a_late: f64,
 }
 
 /// The order in which [`nozzle_loop_in`] steps the three models.
@@ -307,6 +310,7 @@ pub fn nozzle_loop_in(
         e_a: 0.0,
         e_b: 0.0,
         e_b_late: 0.0,
+        e_a_late: 0.0,
     };
     // The plants' outputs as the controller's inputs.
     let feed = |c: &mut Fmu<Controller>, coarse: &Coarse, fine: &mut Fmu<FineStage>| {
@@ -325,6 +329,9 @@ pub fn nozzle_loop_in(
         run.e_b = run.e_b.max(e_b);
         if t >= 1.0 {
             run.e_b_late = run.e_b_late.max(e_b);
+        }
+        if t >= 10.0 {
+            run.e_a_late = run.e_a_late.max(c.get("e_A"));
         }
         (tau, legs)
     };
