@@ -53,19 +53,19 @@ fn the_quick_campaign_shows_the_thesis_findings() {
     assert_eq!(results.len(), 11);
     assert!(results.iter().all(|r| r.outcome.is_ok()));
 
-    // Feed-forward: 59.46 mm -> 0.263 mm max coarse error (measured).
+    // Feed-forward: 59.46 mm -> 0.270 mm max coarse error (measured).
     let hinf = coarse_max(&results, "nominal hinf spiral 0.3");
     let ff = coarse_max(&results, "nominal hinf+ff spiral 0.3");
     let pi = coarse_max(&results, "nominal hinf+ff+pi spiral 0.3");
     assert!((50e-3..70e-3).contains(&hinf), "H-inf only: {hinf}");
     assert!(ff < hinf / 100.0, "FF {ff} against H-inf {hinf}");
     // With the plant matching the controller's model the PI does not lower it further: it adds
-    // 0.263 -> 0.388 mm (the thesis's -50 % at 0.3 m/s is not reproduced; see the report).
+    // 0.270 -> 0.399 mm (the thesis's -50 % at 0.3 m/s is not reproduced; see the report).
     assert!(pi > ff && pi < 0.5e-3, "PI {pi} against FF {ff}");
-    // With misaligned anchors the FF starts from the wrong cable geometry; the Controller
-    // identifies the anchors online (identify_anchors, on by default), which keeps the FF at
-    // 2.438 mm max (174 mm without it), and the PI lowers what is left: 2.438 -> 2.335 mm, RMS
-    // 1.445 -> 1.373 mm.
+    // The thesis's setting for the PI: misaligned anchors and the controller on its nominal
+    // geometry, so the FF works from a wrong cable geometry (174 mm max: worse than H-inf
+    // alone, 57.6 mm; with the anchors identified online, the default, the FF is below 1 mm
+    // here). The PI lowers what the FF leaves: max 174.0 -> 172.9 mm, RMS 130.1 -> 108.1 mm.
     let ff_mis = metrics(&results, "nominal hinf+ff misaligned")
         .summary
         .coarse_error
@@ -80,7 +80,7 @@ fn the_quick_campaign_shows_the_thesis_findings() {
         pi_mis.max,
         ff_mis.max
     );
-    assert!(ff_mis.max < 5e-3, "FF misaligned {}", ff_mis.max);
+    assert!(ff_mis.max > 0.1, "FF misaligned {}", ff_mis.max);
     assert!(
         pi_mis.rms < 0.97 * ff_mis.rms,
         "PI {} against FF {}",
@@ -88,7 +88,7 @@ fn the_quick_campaign_shows_the_thesis_findings() {
         ff_mis.rms
     );
 
-    // Fine stage: nozzle max 0.152 mm under the coarse 0.388 mm, all of the time within 1 mm.
+    // Fine stage: nozzle max 0.152 mm under the coarse 0.399 mm, all of the time within 1 mm.
     let dual = metrics(&results, "nominal hinf+ff+pi+fine spiral 0.3");
     let (coarse, nozzle) = (
         dual.summary.coarse_error.unwrap(),
@@ -102,7 +102,7 @@ fn the_quick_campaign_shows_the_thesis_findings() {
     );
     assert_eq!(nozzle.within_1mm, 1.0);
 
-    // Wind: 16.4 mm open loop, 0.060 mm closed loop (272x).
+    // Wind: 16.4 mm open loop, 0.025 mm closed loop (647x).
     let open = metrics(&results, "open-loop wind").wind_deflection.unwrap();
     let closed = metrics(&results, "closed-loop wind")
         .wind_deflection
@@ -124,15 +124,15 @@ fn the_quick_campaign_shows_the_thesis_findings() {
     assert_eq!(report, dir.path().join(REPORT));
     let text = std::fs::read_to_string(report).unwrap();
     assert!(
-        text.contains("| nominal hinf+ff spiral 0.3 | 0.263 |"),
+        text.contains("| nominal hinf+ff spiral 0.3 | 0.270 |"),
         "{text}"
     );
     assert!(
-        text.contains("open loop 16.38 mm, closed loop 0.0602 mm"),
+        text.contains("open loop 16.38 mm, closed loop 0.0253 mm"),
         "{text}"
     );
     assert!(
-        text.contains("Nominal design: 0.3 m/s: 59.46 -> 0.26 mm"),
+        text.contains("Nominal design: 0.3 m/s: 59.46 -> 0.27 mm"),
         "{text}"
     );
     assert!(!text.contains("not drawn"), "{text}");

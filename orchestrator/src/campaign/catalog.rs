@@ -241,10 +241,14 @@ fn wind_rejection(stop: f64) -> Vec<RunSpec> {
     runs
 }
 
-/// The fixed misalignment of the quick campaign (m): with it the feed-forward starts from a
-/// wrong cable geometry (until the Controller has identified the anchors), which is what the
-/// PI's integral action is there for (with the plant matching the model the feed-forward
-/// alone leaves less error than the PI adds).
+/// The fixed misalignment of the quick campaign (m). Its runs keep the thesis's nominal
+/// geometry ([`NOMINAL_GEOMETRY`]): the feed-forward then works from a wrong cable geometry,
+/// which is what the PI's integral action is there for. (With the plant matching the model,
+/// or the anchors identified, the feed-forward alone leaves less error than the PI adds.)
+/// The Controller's settings of the thesis's geometry: the nominal anchors, the feed-forward
+/// spanned at a level unit.
+const NOMINAL_GEOMETRY: [(&str, &str); 2] = [("identify_anchors", "false"), ("ff_yaw_filter", "0")];
+
 const QUICK_MISALIGNMENT: [(&str, f64); 3] = [
     ("anchor_dx_1", 0.2),
     ("anchor_dy_2", -0.2),
@@ -267,8 +271,14 @@ fn quick() -> Result<Vec<RunSpec>, CampaignError> {
     for v in &QUICK_STAGES[..3] {
         let mut s = base(TrackKind::Spiral, 0.3, *v, true);
         s.extend(QUICK_MISALIGNMENT.iter().map(|(v, x)| set("Coarse", v, x)));
+        s.extend(
+            NOMINAL_GEOMETRY
+                .iter()
+                .map(|(v, x)| set("Controller", v, x)),
+        );
         runs.push(spec(
-            "controller stages, misaligned anchors (spiral, 0.3 m/s, wind)",
+            "controller stages, misaligned anchors, the thesis's nominal geometry (spiral, \
+             0.3 m/s, wind)",
             format!("{} misaligned", v.label),
             s,
             STOP,
@@ -308,15 +318,11 @@ pub const DUAL_STAGE: &str = "dual stage (wind, misalignment, deflection)";
 pub const DUAL_STAGE_BEFORE: &str =
     "dual stage, the controller before the improvements (wind, misalignment, deflection)";
 
-/// The Controller's settings that undo its improvements over the thesis: the fine PI (7-2)
-/// integrates the error of `do_step`'s inputs, the fine feed-forward is m (a_ref, g), the
-/// coarse terms run on the nominal anchors. The derivative term stays: without it the gains
-/// (8-1) leave the plate slowly unstable (`fmu-fine/tests/pi_step.rs`).
-const BEFORE: [(&str, bool); 3] = [
-    ("fine_pi_sampled", false),
-    ("fine_ff_dynamics", false),
-    ("identify_anchors", false),
-];
+/// The Controller's settings that undo its fine-stage improvements over the thesis (with
+/// [`NOMINAL_GEOMETRY`], those of the coarse stage): the fine PI (7-2) integrates the error of
+/// `do_step`'s inputs, the fine feed-forward is m (a_ref, g). The derivative term stays:
+/// without it the gains (8-1) leave the plate slowly unstable (`fmu-fine/tests/pi_step.rs`).
+const BEFORE: [(&str, &str); 2] = [("fine_pi_sampled", "false"), ("fine_ff_dynamics", "false")];
 
 /// The ten seeded set-ups of thesis 6-5-2: each anchor offset uniform in +-0.5 m (rounded to
 /// 0.1 mm, so the report's settings reproduce them exactly), as Coarse settings.
@@ -360,14 +366,20 @@ fn thesis() -> Result<Vec<RunSpec>, CampaignError> {
     }
     runs.extend(wind_rejection(30.0));
     let setups = misalignments();
-    for (identify, group, suffix) in [
-        (false, MISALIGNED_NOMINAL, ""),
-        (true, MISALIGNED_IDENTIFIED, " identified"),
+    for (nominal, group, suffix) in [
+        (true, MISALIGNED_NOMINAL, ""),
+        (false, MISALIGNED_IDENTIFIED, " identified"),
     ] {
         for (k, offsets) in setups.iter().enumerate() {
             let mut s = base(TrackKind::Spiral, 0.5, DUAL, true);
             s.extend(offsets.iter().cloned());
-            s.push(set("Controller", "identify_anchors", identify));
+            if nominal {
+                s.extend(
+                    NOMINAL_GEOMETRY
+                        .iter()
+                        .map(|(v, x)| set("Controller", v, x)),
+                );
+            }
             let name = format!("set-up {}{suffix}", k + 1);
             runs.push(spec(group, name, s, 20.0));
         }
@@ -395,7 +407,8 @@ fn thesis() -> Result<Vec<RunSpec>, CampaignError> {
                 s.push(set("Coarse", "deflection_enabled", true));
                 s.extend(setup.next().into_iter().flatten().cloned());
                 if before {
-                    s.extend(BEFORE.iter().map(|(v, x)| set("Controller", v, x)));
+                    let undo = BEFORE.iter().chain(&NOMINAL_GEOMETRY);
+                    s.extend(undo.map(|(v, x)| set("Controller", v, x)));
                 }
                 let stop = full_track(&name, *kind, speed)?;
                 runs.push(spec(group, name, s, stop));

@@ -60,7 +60,7 @@ pub fn quick(runs: &[RunSpec]) -> Vec<Figure> {
                 "6-15",
                 "tracking error, misaligned anchors",
                 "Coarse error e_A over time of each stage with three anchors misaligned by \
-                 0.15-0.2 m."
+                 0.15-0.2 m and the controller on its nominal geometry, as the thesis's."
                     .into(),
             )
         },
