@@ -146,14 +146,9 @@ pub fn leg_inverse_dynamics(
     (vel, acc): (&Vector2<f64>, &Vector2<f64>),
 ) -> Option<Vector6<f64>> {
     let a = base_points(&nominal.platform, base);
-    let plant = fmu_fine::dynamics::Plant {
-        masses: nominal.fine_masses,
-        b0: nominal.platform.plate_points_local(),
-        f_p: nominal.leg_damping,
-    };
     let qd = Vector6::new(vel.x, vel.y, 0.0, 0.0, 0.0, 0.0);
     let qdd = Vector6::new(acc.x, acc.y, 0.0, 0.0, 0.0, 0.0);
-    let terms = fmu_fine::dynamics::terms(&plant, &a, plate, &qd);
+    let terms = fmu_fine::dynamics::terms(&nominal.fine_plant, &a, plate, &qd);
     let g = generalized_force_map(&a, &nominal.platform.plate_points_local(), plate);
     g.lu().solve(&(terms.mass * qdd + terms.bias))
 }

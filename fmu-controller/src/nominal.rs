@@ -48,10 +48,9 @@ pub struct Nominal {
     pub plate_mass: f64,
     /// Gravity, m/s^2.
     pub g: f64,
-    /// The legs' damping f_p on their extension rate \[N s/m\] (Table 4-6, the fine plant's).
-    pub leg_damping: f64,
-    /// The plate's and the legs' inertial data, for the fine stage's inverse dynamics.
-    pub fine_masses: fmu_fine::energy::Masses,
+    /// The fine plant as its equations of motion see it (inertial data, plate points, the
+    /// legs' damping f_p), for the fine stage's inverse dynamics.
+    pub fine_plant: fmu_fine::dynamics::Plant,
 }
 
 impl Default for Nominal {
@@ -74,8 +73,7 @@ impl Default for Nominal {
             platform: fine.geometry,
             plate_mass: fine.m_b + 6.0 * fine.m_2,
             g: params.g,
-            leg_damping: fine.f_p,
-            fine_masses: fine.masses(),
+            fine_plant: fine.plant(),
         }
     }
 }

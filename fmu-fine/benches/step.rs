@@ -5,7 +5,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use fmi_export::{Instance, MemorySink};
-use fmu_fine::dynamics::{holding_forces, Plant};
+use fmu_fine::dynamics::holding_forces;
 use fmu_fine::params::Params;
 use fmu_fine::FineStage;
 use printer_physics::platform::{base_points, nominal_plate_pose, BasePose};
@@ -20,11 +20,7 @@ fn instance(max_substep: f64) -> Instance<FineStage> {
     fmu.exit_initialization_mode();
     let params = Params::default();
     let geometry = params.geometry;
-    let plant = Plant {
-        masses: params.masses(),
-        b0: geometry.plate_points_local(),
-        f_p: params.f_p,
-    };
+    let plant = params.plant();
     let pose = BasePose::default();
     let a = base_points(&geometry, &pose);
     let f = holding_forces(&plant, &a, &nominal_plate_pose(&geometry, &pose)).unwrap();

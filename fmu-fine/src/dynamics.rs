@@ -32,7 +32,7 @@ pub enum DynamicsError {
 }
 
 /// The platform as the equations of motion see it in one evaluation.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Plant {
     /// Inertia data.
     pub masses: Masses,
@@ -248,11 +248,7 @@ mod tests {
             ..BasePose::default()
         };
         let a = base_points(&geometry, &pose);
-        let plant = Plant {
-            masses: crate::params::Params::default().masses(),
-            b0: geometry.plate_points_local(),
-            f_p: 50.0,
-        };
+        let plant = crate::params::Params::default().plant();
         let q = nominal_plate_pose(&geometry, &pose)
             + Vector6::new(-0.04, 0.06, 0.02, 0.12, 0.1, -0.15);
         let legs = legs(&plant, &a, &q);

@@ -12,7 +12,7 @@ use printer_physics::interface::{PLATE_POSE, PLATE_RATE, UNIT_POSE};
 use printer_physics::platform::{base_points, nominal_plate_pose, relative_pose, BasePose};
 use serde::{Deserialize, Serialize};
 
-use crate::dynamics::{holding_forces, leg_rates, legs, Base, Plant};
+use crate::dynamics::{holding_forces, leg_rates, legs, Base};
 use crate::integrate::{advance, State};
 use crate::params::Params;
 use crate::stroke::stroke_exceeded;
@@ -52,18 +52,6 @@ impl FineStage {
             psi: b[5],
         }
     }
-
-    fn plant(&self) -> Plant {
-        plant(&self.params)
-    }
-}
-
-fn plant(params: &Params) -> Plant {
-    Plant {
-        masses: params.masses(),
-        b0: params.geometry.plate_points_local(),
-        f_p: params.f_p,
-    }
 }
 
 /// Start values of the leg forces: the inverse-statics forces that hold the plate at its
@@ -76,7 +64,7 @@ fn default_leg_forces() -> [f64; 6] {
     let geometry = &params.geometry;
     let pose = BasePose::default();
     let nominal = nominal_plate_pose(geometry, &pose);
-    holding_forces(&plant(&params), &base_points(geometry, &pose), &nominal)
+    holding_forces(&params.plant(), &base_points(geometry, &pose), &nominal)
         .map_or([0.0; 6], Into::into)
 }
 
@@ -169,7 +157,7 @@ impl Model for FineStage {
         let pose = self.base(v);
         let a = base_points(geometry, &pose);
         let (q, qd) = (Vector6::from(self.q), Vector6::from(self.qd));
-        let legs = legs(&self.plant(), &a, &q);
+        let legs = legs(&self.params.plant(), &a, &q);
         let lengths = legs.lengths;
         let base = Base {
             points: a,
@@ -212,8 +200,15 @@ impl Model for FineStage {
             q: Vector6::from(self.q),
             qd: Vector6::from(self.qd),
         };
-        let next = advance(&self.plant(), &base, &f, &state, h, self.params.max_substep)
-            .map_err(ModelError::new)?;
+        let next = advance(
+            &self.params.plant(),
+            &base,
+            &f,
+            &state,
+            h,
+            self.params.max_substep,
+        )
+        .map_err(ModelError::new)?;
         if !(next.q.iter().chain(next.qd.iter()).all(|x| x.is_finite())) {
             return Err(ModelError::new(
                 "fine stage: the plate state is no longer finite",

@@ -7,6 +7,7 @@ use nalgebra::Vector3;
 use printer_physics::platform::Geometry;
 use serde::{Deserialize, Serialize};
 
+use crate::dynamics::Plant;
 use crate::energy::Masses;
 
 /// Every parameter of the fine plant. Units: m, rad, kg, kg m^2, N s/m, m/s^2, s.
@@ -98,6 +99,15 @@ impl Params {
             c_1: 0.5 * self.l_1,
             c_2: 0.5 * self.l_2,
             g: self.g,
+        }
+    }
+
+    /// The platform as the equations of motion see it with these parameters.
+    pub fn plant(&self) -> Plant {
+        Plant {
+            masses: self.masses(),
+            b0: self.geometry.plate_points_local(),
+            f_p: self.f_p,
         }
     }
 

@@ -4,7 +4,7 @@
 //! Lagrangian system conserves T + V exactly, so the drift measures the integrator and the
 //! consistency of the differentiated equations with the energies.
 
-use fmu_fine::dynamics::{energy, Base, Plant};
+use fmu_fine::dynamics::{energy, Base};
 use fmu_fine::energy::kinetic;
 use fmu_fine::integrate::{advance, State};
 use fmu_fine::params::Params;
@@ -18,11 +18,7 @@ fn total_energy_is_conserved_over_five_seconds() {
         ..Params::default()
     };
     let geometry = params.geometry;
-    let plant = Plant {
-        masses: params.masses(),
-        b0: geometry.plate_points_local(),
-        f_p: 0.0,
-    };
+    let plant = params.plant();
     let a = base_points(&geometry, &BasePose::default());
     let base = Base {
         points: a,

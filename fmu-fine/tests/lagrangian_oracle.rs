@@ -177,8 +177,7 @@ fn point_jacobians_give_the_equations_of_the_energy_derivation() {
         };
         let plant = Plant {
             masses,
-            b0: geometry.plate_points_local(),
-            f_p: params.f_p,
+            ..params.plant()
         };
         let base = BasePose {
             position: Vector3::new(4.5 * r.next(), 3.0 * r.next(), 0.1 * r.next()),

@@ -1,7 +1,7 @@
 //! The mass matrix from automatic differentiation: symmetric positive definite over the
 //! workspace, and the quadratic form of the kinetic energy it came from.
 
-use fmu_fine::dynamics::{terms, Plant};
+use fmu_fine::dynamics::terms;
 use fmu_fine::energy::kinetic;
 use fmu_fine::params::Params;
 use nalgebra::{Const, SVector, Vector6};
@@ -26,11 +26,7 @@ impl Stream {
 fn mass_matrix_is_symmetric_positive_definite_over_the_workspace() {
     let params = Params::default();
     let geometry = params.geometry;
-    let plant = Plant {
-        masses: params.masses(),
-        b0: geometry.plate_points_local(),
-        f_p: params.f_p,
-    };
+    let plant = params.plant();
     let mut r = Stream(0x9e37_79b9_7f4a_7c15);
     let deg = 10f64.to_radians();
     let (mut worst_asymmetry, mut worst_hessian) = (0.0f64, 0.0f64);

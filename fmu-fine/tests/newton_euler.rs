@@ -30,8 +30,8 @@ fn massless_legs_follow_newton_euler() {
     };
     let plant = Plant {
         masses,
-        b0: geometry.plate_points_local(),
         f_p: 0.0,
+        ..params.plant()
     };
     let pose = BasePose::default();
     let a = base_points(&geometry, &pose);

@@ -33,11 +33,7 @@ struct Loop {
 fn setup() -> Loop {
     let params = Params::default();
     let geometry = params.geometry;
-    let plant = Plant {
-        masses: params.masses(),
-        b0: geometry.plate_points_local(),
-        f_p: params.f_p,
-    };
+    let plant = params.plant();
     let pose = BasePose::default();
     let base = Base {
         points: base_points(&geometry, &pose),

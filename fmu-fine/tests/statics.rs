@@ -7,14 +7,6 @@ use fmu_fine::params::Params;
 use nalgebra::{Vector3, Vector6};
 use printer_physics::platform::{base_points, nominal_plate_pose, relative_pose, BasePose};
 
-fn plant(params: &Params) -> Plant {
-    Plant {
-        masses: params.masses(),
-        b0: params.geometry.plate_points_local(),
-        f_p: params.f_p,
-    }
-}
-
 fn settle(
     plant: &Plant,
     a: [Vector3<f64>; 6],
@@ -35,7 +27,7 @@ fn settle(
 #[test]
 fn holding_forces_keep_the_plate_still() {
     let params = Params::default();
-    let plant = plant(&params);
+    let plant = params.plant();
     let geometry = params.geometry;
     let pose = BasePose {
         position: Vector3::new(1.0, -0.5, 0.0),
@@ -79,7 +71,7 @@ fn a_tilted_base_moves_the_equilibrium_with_it() {
     // so Qx(5 deg) (0, 0, -0.94) puts it 0.94 sin 5 deg = 0.0819 m along +Y and
     // 0.94 (1 - cos 5 deg) = 3.6 mm higher, tilted by the same 5 degrees.
     let params = Params::default();
-    let plant = plant(&params);
+    let plant = params.plant();
     let geometry = params.geometry;
     let level = BasePose::default();
     let tilted = BasePose {
@@ -152,8 +144,7 @@ fn holding_forces_balance_the_plate_weight_by_newton_euler() {
             m_2: 0.0,
             ..params.masses()
         },
-        b0: geometry.plate_points_local(),
-        f_p: params.f_p,
+        ..params.plant()
     };
     let pose = BasePose {
         phi: 0.03,

@@ -1,7 +1,7 @@
 //! The default internal step (2.5 ms, two RK4 steps per communication step) against a ten
 //! times finer one on a lively motion: leg forces 20 % off the holding forces, a moving start.
 
-use fmu_fine::dynamics::{holding_forces, Base, Plant};
+use fmu_fine::dynamics::{holding_forces, Base};
 use fmu_fine::integrate::{advance, State};
 use fmu_fine::params::{Params, DEFAULT_SUBSTEP};
 use nalgebra::{Vector3, Vector6};
@@ -11,11 +11,7 @@ use printer_physics::platform::{base_points, nominal_plate_pose, BasePose};
 fn default_substep_agrees_with_a_ten_times_finer_one() {
     let params = Params::default();
     let geometry = params.geometry;
-    let plant = Plant {
-        masses: params.masses(),
-        b0: geometry.plate_points_local(),
-        f_p: params.f_p,
-    };
+    let plant = params.plant();
     let pose = BasePose::default();
     let a = base_points(&geometry, &pose);
     let base = Base {
