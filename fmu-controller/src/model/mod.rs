@@ -136,7 +136,7 @@ impl Controller {
         }
     }
 
-    fn commands(&self, time: f64, v: &Values) -> Result<Commands, ModelError> {
+    fn commands(&self, time: f64, m: &Measured) -> Result<Commands, ModelError> {
         let identified;
         let nominal = if self.settings.identify_anchors {
             identified = self.anchors.apply(&self.nominal);
@@ -153,7 +153,7 @@ impl Controller {
             hinf: self.hinf.as_ref(),
             yaw: self.yaw,
         };
-        laws.evaluate(time - self.start_time, &self.measured(v))
+        laws.evaluate(time - self.start_time, m)
             .map_err(ModelError::new)
     }
 
@@ -279,24 +279,24 @@ impl Model for Controller {
     }
 
     fn outputs(&mut self, time: f64, v: &mut Values, _cx: &mut Context) -> Result<(), ModelError> {
+        let m = self.measured(v);
         if self.issued.is_none() && self.settings.ff_yaw_filter > 0.0 {
             // The filter starts where the unit is: its start equilibrium turns it a little
             // when the anchors are misaligned.
-            self.yaw = self.measured(v).angles[2];
+            self.yaw = m.angles[2];
         }
         if self.settings.identify_anchors && self.issued.is_none() {
             // The first command already spans the cables from measured anchors (without it,
             // on the worst misaligned set-up: a 32 mm coarse and 5 mm nozzle kick in the
             // first 0.5 s).
-            let reading = cable_reading(&self.measured(v));
-            self.anchors.update(&self.nominal, &reading);
+            self.anchors.update(&self.nominal, &cable_reading(&m));
         }
-        let m = self.measured(v);
         let [phi, theta, psi] = m.angles;
         let pose = base_pose(m.position, phi, theta, psi);
         self.base
             .record(time, base_points(&self.nominal.platform, &pose));
-        let c = self.commands(time, v)?;
+        // Measured again: the base points' rates include the instant just recorded.
+        let c = self.commands(time, &self.measured(v))?;
         self.issued = Some(Issued {
             time,
             plate_error: c.plate_error,
@@ -329,7 +329,8 @@ impl Model for Controller {
         v: &mut Values,
         cx: &mut Context,
     ) -> Result<(), ModelError> {
-        let c = self.commands(time, v)?;
+        let m = self.measured(v);
+        let c = self.commands(time, &m)?;
         self.report(time, &c, cx);
         if self.settings.pi {
             self.coarse_pi.advance(&c.coarse_error, h, c.saturated);
@@ -338,13 +339,11 @@ impl Model for Controller {
             k.advance(&c.coarse_error, h).map_err(ModelError::new)?;
         }
         if self.settings.identify_anchors {
-            let reading = cable_reading(&self.measured(v));
-            self.anchors.update(&self.nominal, &reading);
+            self.anchors.update(&self.nominal, &cable_reading(&m));
         }
         let filter = self.settings.ff_yaw_filter;
         if filter > 0.0 {
-            let psi = self.measured(v).angles[2];
-            self.yaw += (h / filter).min(1.0) * (psi - self.yaw);
+            self.yaw += (h / filter).min(1.0) * (m.angles[2] - self.yaw);
         }
         if self.settings.fine {
             let error = match self.issued {
