@@ -4,16 +4,11 @@
 use std::path::PathBuf;
 
 use clap::{Parser, Subcommand, ValueEnum};
-
-use crate::master::{Algorithm, ParamSetting, VarRef};
-use crate::scenario;
-
-/// The printer system the project ships, used when `run` gets neither `--ssp` nor `--fmu`
-/// (written by `cargo xtask package`, next to the FMUs it references).
-pub const DEFAULT_SSP: &str = "target/fmu/printer.ssp";
-
-/// The communication step when neither the SSP file nor `--step` gives one (s).
-pub const DEFAULT_STEP: f64 = 0.005;
+use cosim::execution::Source;
+use cosim::master::{Algorithm, ParamSetting, VarRef};
+use printer_lab::run::RunConfig;
+use printer_lab::scenario::{self, ScenarioChoice};
+use printer_lab::DEFAULT_SSP;
 
 /// FMI 2.0 co-simulation master of the dual-stage 3D concrete printer.
 #[derive(Debug, Parser)]
@@ -69,9 +64,10 @@ pub struct RunArgs {
     /// Master algorithm.
     #[arg(long, value_enum, default_value = "gauss-seidel")]
     pub algorithm: AlgorithmArg,
-    /// Named parameter set for the printer system (spiral-wind, spiral-calm, benchmark, none);
-    /// default: spiral-wind for the default system, none for --ssp or --fmu.
-    #[arg(long, value_name = "NAME")]
+    /// Named parameter set for the printer system (spiral-wind, spiral-calm, benchmark, none),
+    /// or an .ssv file of `COMP.VAR` parameters; default: spiral-wind for the default system,
+    /// none for --ssp or --fmu.
+    #[arg(long, value_name = "NAME|FILE")]
     pub scenario: Option<String>,
     /// Override a parameter or input start value, e.g. `--param Controller.speed=0.5`.
     #[arg(long = "param", value_name = "COMP.VAR=VALUE")]
@@ -98,36 +94,6 @@ pub struct CampaignArgs {
     /// The printer system.
     #[arg(long, value_name = "FILE", default_value = DEFAULT_SSP)]
     pub ssp: PathBuf,
-}
-
-/// Where the system comes from.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Source {
-    /// An SSP archive or SSD file.
-    Ssp(PathBuf),
-    /// One FMU, run alone.
-    Fmu(PathBuf),
-}
-
-/// A validated `run` invocation.
-#[derive(Debug, Clone)]
-pub struct RunConfig {
-    /// The system.
-    pub source: Source,
-    /// Output directory.
-    pub out: PathBuf,
-    /// Stop time override (s): `--stop`, else the scenario's.
-    pub stop: Option<f64>,
-    /// Step override (s).
-    pub step: Option<f64>,
-    /// Master algorithm.
-    pub algorithm: Algorithm,
-    /// The scenario's values then the `--param` overrides, applied after the description's.
-    pub overrides: Vec<ParamSetting>,
-    /// `--columns`.
-    pub columns: Option<Vec<String>>,
-    /// `--fmu-logging`.
-    pub fmu_logging: bool,
 }
 
 /// A flag whose value is malformed.
@@ -190,7 +156,7 @@ impl RunArgs {
             (None, None) => Source::Ssp(PathBuf::from(DEFAULT_SSP)),
         };
         let scenario = match self.scenario.as_deref() {
-            Some(name) => Some(scenario::find(name).ok_or_else(|| UsageError {
+            Some(name) => Some(ScenarioChoice::parse(name).ok_or_else(|| UsageError {
                 flag: "--scenario",
                 value: name.to_string(),
                 message: format!(
@@ -198,24 +164,25 @@ impl RunArgs {
                     scenario::SCENARIOS.iter().map(|s| s.name).collect::<Vec<_>>().join(", ")
                 ),
             })?),
-            None if default_system => scenario::find(scenario::DEFAULT_SCENARIO),
+            None if default_system => ScenarioChoice::parse(scenario::DEFAULT_SCENARIO),
             None => None,
         };
-        let mut overrides = scenario
-            .map(scenario::Scenario::settings)
-            .unwrap_or_default();
-        for p in &self.params {
-            overrides.push(parse_override(p)?);
-        }
+        let overrides = self
+            .params
+            .iter()
+            .map(|p| parse_override(p))
+            .collect::<Result<Vec<_>, _>>()?;
         Ok(RunConfig {
             source,
             out: self.out,
-            stop: positive("--stop", self.stop, true)?.or(scenario.and_then(|s| s.stop_time)),
+            stop: positive("--stop", self.stop, true)?
+                .or(scenario.as_ref().and_then(ScenarioChoice::stop_time)),
             step: positive("--step", self.step, false)?,
             algorithm: match self.algorithm {
                 AlgorithmArg::GaussSeidel => Algorithm::GaussSeidel,
                 AlgorithmArg::Jacobi => Algorithm::Jacobi,
             },
+            scenario,
             overrides,
             columns: self.columns,
             fmu_logging: self.fmu_logging,
@@ -242,29 +209,37 @@ mod tests {
         assert_eq!(c.source, Source::Ssp(PathBuf::from(DEFAULT_SSP)));
         assert_eq!(c.algorithm, Algorithm::GaussSeidel);
         assert_eq!(
-            c.overrides.len(),
-            scenario::find(scenario::DEFAULT_SCENARIO)
-                .unwrap()
-                .values
-                .len()
+            c.scenario,
+            ScenarioChoice::parse(scenario::DEFAULT_SCENARIO)
         );
+        assert!(c.overrides.is_empty());
         assert_eq!((c.stop, c.step), (None, None));
     }
 
     #[test]
-    fn the_default_system_gets_the_default_scenario_before_the_overrides() {
+    fn the_default_system_gets_the_default_scenario_and_the_overrides() {
         let c = args(&["--param", "Controller.speed=0.5"]).unwrap();
+        let named = |s: &Option<ScenarioChoice>| match s {
+            Some(ScenarioChoice::Named(s)) => Some(s.name),
+            _ => None,
+        };
+        assert_eq!(named(&c.scenario), Some("spiral-wind"));
         let speeds: Vec<(&str, &str)> = c
             .overrides
             .iter()
-            .filter(|p| p.target.variable == "speed")
             .map(|p| (p.value.as_str(), p.origin.as_str()))
             .collect();
+        assert_eq!(speeds, [("0.5", "--param")]);
         assert_eq!(
-            speeds,
-            [("0.3", "--scenario spiral-wind"), ("0.5", "--param")]
+            named(&args(&["--scenario", "none"]).unwrap().scenario),
+            Some("none")
         );
-        assert!(args(&["--scenario", "none"]).unwrap().overrides.is_empty());
+        assert_eq!(args(&["--ssp", "s.ssd"]).unwrap().scenario, None);
+        let mine = args(&["--ssp", "s.ssd", "--scenario", "runs/mine.ssv"]).unwrap();
+        assert_eq!(
+            (mine.scenario, mine.stop),
+            (Some(ScenarioChoice::File("runs/mine.ssv".into())), None)
+        );
         assert_eq!(
             args(&["--scenario", "benchmark"]).unwrap().stop,
             Some(390.0)

@@ -1,6 +1,7 @@
 //! The built `orchestrator` binary: exit codes, one-line errors naming the file and element,
 //! and a successful run's files.
 
+#[path = "../../cosim/tests/common/mod.rs"]
 mod common;
 
 use std::io::Write;

@@ -44,7 +44,8 @@ pub fn write_descriptions(root: &Path) -> Result<()> {
     Ok(())
 }
 
-/// `<out>/printer.ssp`: the system description with the FMUs it names as resources.
+/// `<out>/printer.ssp`: the system description with the FMUs it names as resources, and the
+/// scenarios (`systems/scenarios/*.ssv`) under `resources/scenarios/`.
 fn package_system(root: &Path, out: &Path) -> Result<PathBuf> {
     let path = out.join("printer.ssp");
     let file = File::create(&path).with_context(|| format!("creating {}", path.display()))?;
@@ -57,6 +58,10 @@ fn package_system(root: &Path, out: &Path) -> Result<PathBuf> {
         zip.start_file(format!("resources/{}.fmu", f.id), opts)?;
         zip.write_all(&fs::read(out.join(format!("{}.fmu", f.id)))?)?;
     }
+    let scenarios = root.join("systems").join("scenarios");
+    zip.add_directory("resources/scenarios/", opts)?;
+    add_dir(&mut zip, &scenarios, "resources/scenarios/", opts)
+        .with_context(|| format!("packaging {}", scenarios.display()))?;
     zip.finish()?;
     Ok(path)
 }

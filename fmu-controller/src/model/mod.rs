@@ -249,6 +249,7 @@ impl Model for Controller {
         let p = self.vars.params;
         let checked = setup::check_parameters(&p, v)?;
         self.reference = Reference::new(v.string(p.trajectory), v[p.speed])?;
+        v[self.vars.track_duration] = self.reference.trajectory().duration();
         self.settings = checked.settings;
         self.coarse_pi = checked.coarse_pi;
         self.fine_pi = checked.fine_pi;

@@ -54,6 +54,9 @@ pub struct Vars {
     pub outputs: Outputs,
     /// Parameters.
     pub params: Params,
+    /// `track_duration`: how long the reference track takes at the set speed, so a master
+    /// knows when to stop without a copy of the track geometry.
+    pub track_duration: RealRef,
 }
 
 fn indexed<const N: usize>(
@@ -180,9 +183,15 @@ pub fn declare(d: &mut Declare, nominal: &Nominal) -> Vars {
     let inputs = declare_inputs(d, nominal);
     let outputs = declare_outputs(d, &inputs);
     let params = declare_params(d, nominal);
+    let track_duration = d.calculated_parameter_real(
+        "track_duration",
+        "s",
+        "duration of the reference track at the set speed, ramps included (4-6)",
+    );
     Vars {
         inputs,
         outputs,
         params,
+        track_duration,
     }
 }
