@@ -104,19 +104,19 @@ fn the_quick_campaign_shows_the_thesis_findings() {
     assert_eq!(results.len(), 11);
     assert!(results.iter().all(|r| r.outcome.is_ok()));
 
-    // Feed-forward: 59.46 mm -> 0.270 mm max coarse error (measured).
+    // Feed-forward: the max coarse error falls by more than a hundredfold.
     let hinf = coarse_max(&results, "nominal hinf spiral 0.3");
     let ff = coarse_max(&results, "nominal hinf+ff spiral 0.3");
     let pi = coarse_max(&results, "nominal hinf+ff+pi spiral 0.3");
     assert!((50e-3..70e-3).contains(&hinf), "H-inf only: {hinf}");
     assert!(ff < hinf / 100.0, "FF {ff} against H-inf {hinf}");
     // With the plant matching the controller's model the PI does not lower it further: it adds
-    // 0.270 -> 0.399 mm (the thesis's -50 % at 0.3 m/s is not reproduced; see the report).
+    // to it (the thesis's reduction at 0.3 m/s is not reproduced; see the report).
     assert!(pi > ff && pi < 0.5e-3, "PI {pi} against FF {ff}");
     // The thesis's setting for the PI: misaligned anchors and the controller on its nominal
-    // geometry, so the FF works from a wrong cable geometry (174 mm max: worse than H-inf
-    // alone, 57.6 mm; with the anchors identified online, the default, the FF is below 1 mm
-    // here). The PI lowers what the FF leaves: max 174.0 -> 172.9 mm, RMS 130.1 -> 108.1 mm.
+    // geometry, so the FF works from a wrong cable geometry (worse than H-inf alone; with the
+    // anchors identified online, the default, the FF stays below 1 mm here). The PI lowers
+    // what the FF leaves, in max and more in RMS.
     let ff_mis = metrics(&results, "nominal hinf+ff misaligned")
         .summary
         .coarse_error
@@ -139,7 +139,7 @@ fn the_quick_campaign_shows_the_thesis_findings() {
         ff_mis.rms
     );
 
-    // Fine stage: nozzle max 0.152 mm under the coarse 0.399 mm, all of the time within 1 mm.
+    // Fine stage: the nozzle error under half the coarse one, all of the time within 1 mm.
     let dual = metrics(&results, "nominal hinf+ff+pi+fine spiral 0.3");
     let (coarse, nozzle) = (
         dual.summary.coarse_error.unwrap(),
@@ -153,7 +153,7 @@ fn the_quick_campaign_shows_the_thesis_findings() {
     );
     assert_eq!(nozzle.within_1mm, 1.0);
 
-    // Wind: 16.4 mm open loop, 0.025 mm closed loop (647x).
+    // Wind: centimetres of deflection open loop, hundredths of a millimetre closed loop.
     let open = metrics(&results, "open-loop wind").wind_deflection.unwrap();
     let closed = metrics(&results, "closed-loop wind")
         .wind_deflection
@@ -162,7 +162,7 @@ fn the_quick_campaign_shows_the_thesis_findings() {
     assert!(open > 10.0 * closed, "open {open} closed {closed}");
     assert!(closed < 0.2e-3, "closed-loop deflection {closed}");
 
-    // Peak torque and tension are reported (about 3.1 kN m and 30 kN on this track).
+    // Peak torque and tension are reported, in the range of this track's loads.
     assert!(
         (2000.0..5000.0).contains(&dual.peak_torque),
         "{}",

@@ -49,9 +49,8 @@ impl System {
     fn ssp(file: &Path) -> Result<Self, ExecutionError> {
         let description = SystemDescription::load(file)?;
         let mut components: Vec<(String, Rc<Fmu>)> = Vec::new();
-        let mut loaded: Vec<(&Path, Rc<Fmu>)> = Vec::new();
         for d in &description.components {
-            let fmu = match loaded.iter().find(|(p, _)| *p == d.source.as_path()) {
+            let fmu = match components.iter().find(|(_, f)| f.file() == d.source) {
                 Some((_, f)) if f.model().co_simulation.only_once_per_process => {
                     return Err(ExecutionError::Config {
                         file: file.to_path_buf(),
@@ -62,19 +61,14 @@ impl System {
                     });
                 }
                 Some((_, f)) => Rc::clone(f),
-                None => {
-                    let f = Fmu::load(&d.source).map_err(|cause| ExecutionError::Component {
-                        file: file.to_path_buf(),
-                        component: d.name.clone(),
-                        cause: Box::new(cause),
-                    })?;
-                    loaded.push((&d.source, Rc::clone(&f)));
-                    f
-                }
+                None => Fmu::load(&d.source).map_err(|cause| ExecutionError::Component {
+                    file: file.to_path_buf(),
+                    component: d.name.clone(),
+                    cause: Box::new(cause),
+                })?,
             };
             components.push((d.name.clone(), fmu));
         }
-        drop(loaded);
         Ok(System {
             file: file.to_path_buf(),
             description: Some(description),

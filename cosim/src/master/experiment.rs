@@ -22,7 +22,7 @@ pub struct Experiment {
     pub start: f64,
     /// Stop time (s); the run ends at the first communication point at or after it.
     pub stop: f64,
-    /// Communication step (s); 5 ms for the printer.
+    /// Communication step (s).
     pub step: f64,
     /// Gauss-Seidel or Jacobi.
     pub algorithm: Algorithm,
