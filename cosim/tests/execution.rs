@@ -7,7 +7,7 @@ mod common;
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 
-use common::{fixture_fmu, write_ssd, C, K, M};
+use common::{fixture_fmu, oscillator_ssd, write_ssd, C, K, M};
 use cosim::execution::{Execution, Source, System, DEFAULT_STEP};
 use cosim::fmu::Fmu;
 use cosim::master::mock::MockSlave;
@@ -39,14 +39,7 @@ fn read_real(sim: &mut cosim::master::Simulation, component: &str, variable: &st
 #[test]
 fn parameter_sets_apply_in_order_and_the_last_value_wins() {
     let dir = tempfile::tempdir().unwrap();
-    let fmu = fixture_fmu();
-    let ssd = write_ssd(
-        dir.path(),
-        &[("osc", &fmu)],
-        &[],
-        &[("osc", "x0", 0.1)],
-        1.0,
-    );
+    let ssd = oscillator_ssd(dir.path(), &[("x0", 0.1)], 1.0);
     let ssv = dir.path().join("scenario.ssv");
     std::fs::write(
         &ssv,
@@ -79,14 +72,7 @@ fn parameter_sets_apply_in_order_and_the_last_value_wins() {
 #[test]
 fn a_calculated_parameter_is_read_after_initialization() {
     let dir = tempfile::tempdir().unwrap();
-    let fmu = fixture_fmu();
-    let ssd = write_ssd(
-        dir.path(),
-        &[("osc", &fmu)],
-        &[],
-        &[("osc", "k", 4.0 * K)],
-        1.0,
-    );
+    let ssd = oscillator_ssd(dir.path(), &[("k", 4.0 * K)], 1.0);
     let system = ssp(&ssd);
     let mut sim = Execution::new(&system).build().unwrap();
     sim.initialize().unwrap();
@@ -152,7 +138,7 @@ fn a_slave_given_in_place_of_an_fmu_runs_in_the_system() {
 fn the_experiment_defaults_to_the_description_and_a_single_fmu_to_its_own() {
     let dir = tempfile::tempdir().unwrap();
     let fmu = fixture_fmu();
-    let ssd = write_ssd(dir.path(), &[("osc", &fmu)], &[], &[], 2.5);
+    let ssd = oscillator_ssd(dir.path(), &[], 2.5);
     let system = ssp(&ssd);
     let e = Execution::new(&system).experiment().unwrap();
     assert_eq!((e.start, e.stop, e.step), (0.0, 2.5, 0.005));

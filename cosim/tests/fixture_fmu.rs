@@ -7,7 +7,7 @@ mod common;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
-use common::{column, fixture_fmu, read_csv, write_ssd, C, K, M};
+use common::{column, fixture_fmu, oscillator_ssd, read_csv, write_ssd, C, K, M};
 use cosim::execution::{Execution, ExecutionError, Source, System};
 use cosim::master::{Algorithm, ConfigError, RunError, RunStats};
 use cosim::observe::CsvWriter;
@@ -38,15 +38,8 @@ fn step_response(t: f64, f: f64) -> f64 {
 #[test]
 fn step_response_through_the_engine_matches_the_analytic_solution() {
     let dir = tempfile::tempdir().unwrap();
-    let fmu = fixture_fmu();
     // The force is an input's start value, set from the SSP ParameterBinding.
-    let ssd = write_ssd(
-        dir.path(),
-        &[("osc", &fmu)],
-        &[],
-        &[("osc", "F", 2.0)],
-        10.0,
-    );
+    let ssd = oscillator_ssd(dir.path(), &[("F", 2.0)], 10.0);
     let (result, csv) = run(&ssd, &dir.path().join("out"), Algorithm::GaussSeidel);
     assert_eq!(result.unwrap().steps, 2000);
     let (header, rows) = read_csv(&csv);
@@ -162,14 +155,7 @@ fn feedthrough_in_both_directions_is_an_algebraic_loop() {
 #[test]
 fn a_parameter_the_model_rejects_stops_the_run_with_its_message() {
     let dir = tempfile::tempdir().unwrap();
-    let fmu = fixture_fmu();
-    let ssd = write_ssd(
-        dir.path(),
-        &[("osc", &fmu)],
-        &[],
-        &[("osc", "c", -1.0)],
-        1.0,
-    );
+    let ssd = oscillator_ssd(dir.path(), &[("c", -1.0)], 1.0);
     let (result, csv) = run(&ssd, &dir.path().join("out"), Algorithm::GaussSeidel);
     let err = result.unwrap_err().to_string();
     assert!(

@@ -8,7 +8,7 @@ use std::io::Write;
 use std::path::Path;
 use std::process::{Command, Output};
 
-use common::{fixture_fmu, read_csv, write_ssd};
+use common::{fixture_fmu, oscillator_ssd, read_csv, write_ssd};
 
 fn orchestrator(args: &[&str], cwd: &Path) -> Output {
     Command::new(env!("CARGO_BIN_EXE_orchestrator"))
@@ -36,7 +36,7 @@ fn bad_input_exits_2_with_one_line_naming_file_and_element() {
     let fmu = fixture_fmu();
     let fmu_s = fmu.to_str().unwrap();
     std::fs::write(d.join("corrupt.fmu"), b"PK\x03\x04 truncated").unwrap();
-    let good = write_ssd(d, &[("osc", &fmu)], &[], &[], 1.0);
+    let good = oscillator_ssd(d, &[], 1.0);
     let ssd_text = std::fs::read_to_string(&good).unwrap();
     std::fs::write(
         d.join("broken.ssd"),
@@ -233,14 +233,7 @@ fn run_writes_csv_and_summary_and_inspect_lists_variables() {
 #[test]
 fn a_failing_run_exits_1_and_keeps_results() {
     let dir = tempfile::tempdir().unwrap();
-    let fmu = fixture_fmu();
-    let ssd = write_ssd(
-        dir.path(),
-        &[("osc", &fmu)],
-        &[],
-        &[("osc", "c", -1.0)],
-        1.0,
-    );
+    let ssd = oscillator_ssd(dir.path(), &[("c", -1.0)], 1.0);
     let out = orchestrator(
         &["run", "--ssp", ssd.to_str().unwrap(), "--out", "res"],
         dir.path(),

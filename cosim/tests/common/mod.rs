@@ -119,6 +119,14 @@ pub fn write_ssd(
     path
 }
 
+/// Writes `SystemStructure.ssd` in `dir` with the fixture alone, as component `osc`, its Real
+/// parameters `params` (name, value) and a stop time.
+pub fn oscillator_ssd(dir: &Path, params: &[(&str, f64)], stop: f64) -> PathBuf {
+    let fmu = fixture_fmu();
+    let params: Vec<(&str, &str, f64)> = params.iter().map(|&(n, v)| ("osc", n, v)).collect();
+    write_ssd(dir, &[("osc", &fmu)], &[], &params, stop)
+}
+
 /// Reads a results CSV: the header and the rows as numbers.
 pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<f64>>) {
     let text = std::fs::read_to_string(path).expect("reading the CSV");
