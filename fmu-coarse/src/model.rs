@@ -15,7 +15,7 @@ use serde::{Deserialize, Serialize};
 use printer_physics::catenary;
 
 use crate::dynamics::{evaluate, Inputs, State, DEF, DRUM, N, VEL};
-use crate::integrate::{rk4, substeps};
+use crate::integrate;
 use crate::params::{Params, WindMode};
 use crate::plant::Plant;
 use crate::setup::{setup, SetupError};
@@ -316,32 +316,28 @@ impl Model for CoarseStage {
                 "inputs wind_speed and wind_direction must be finite numbers",
             ));
         }
-        let n = substeps(h, run.params.internal_step);
-        let dt = h / n as f64;
-        let mut seen = [false; 4];
-        let mut y = State::from(run.state);
-        {
+        let step = {
             let plant: &Plant = &run.plant;
             let mode = run.params.wind_mode;
             let dir_mean = run.params.wind_direction_mean;
             let external = wind::force(plant.drag, v[speed], v[dir]);
             let turbulence = &mut run.turbulence;
-            let mut f = |t: f64, s: &State<f64>| {
-                let wind = match mode {
-                    WindMode::Off => [0.0; 2],
-                    WindMode::Model => wind::force(plant.drag, turbulence.speed(t), dir_mean),
-                    WindMode::External => external,
-                };
-                let ev = evaluate(plant, s, &Inputs { tau, wind });
-                for (seen, cable) in seen.iter_mut().zip(&ev.cables) {
-                    *seen |= cable.slack;
-                }
-                ev.rate
+            let mut wind = |t: f64| match mode {
+                WindMode::Off => [0.0; 2],
+                WindMode::Model => wind::force(plant.drag, turbulence.speed(t), dir_mean),
+                WindMode::External => external,
             };
-            for j in 0..n {
-                y = rk4(&mut f, time + j as f64 * dt, &y, dt);
-            }
-        }
+            integrate::advance(
+                plant,
+                &State::from(run.state),
+                tau,
+                &mut wind,
+                time,
+                h,
+                run.params.internal_step,
+            )
+        };
+        let (y, seen) = (step.state, step.slack);
         if y.iter().any(|s| !s.is_finite()) {
             return Err(ModelError::new(format_args!(
                 "the state became non-finite in the step from t = {time} s; the step is refused"

@@ -5,7 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use printer_physics::cable::{NOMINAL_ANCHORS, NOMINAL_HEIGHT};
+use printer_physics::nominal::{COARSE, PLATFORM};
 
 /// Where the wind force comes from (parameter `wind_mode`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -120,33 +120,35 @@ pub struct Params {
 }
 
 impl Default for Params {
+    /// The printer as designed ([`COARSE`]; the unit's radius and height are the platform's
+    /// base, [`PLATFORM`]), with this plant's own models of the crane, the damping, the wind,
+    /// the support structure and the integration.
     fn default() -> Self {
-        let ea = 60e9 * std::f64::consts::PI * 0.01 * 0.01;
-        // The unit's radius and height are also the platform's base (thesis Table 4-3): one
-        // definition, the fine stage's.
-        let unit = printer_physics::platform::Geometry::default();
+        let d = COARSE;
+        let crane_length = 5.0;
         Params {
-            m_a: 250.0,
-            r_a: unit.r_a,
-            h_a: unit.h_a,
-            rho_c: 1000.0,
-            r_c: 0.01,
-            e_c: 60e9,
-            r_m: 0.1,
-            i_m: 1.0,
-            f_m: 50.0,
-            c_split: 1.2,
-            d_split: 0.45,
-            anchor_x: NOMINAL_ANCHORS.map(|a| a[0]),
-            anchor_y: NOMINAL_ANCHORS.map(|a| a[1]),
+            m_a: d.m_a,
+            r_a: PLATFORM.r_a,
+            h_a: PLATFORM.h_a,
+            rho_c: d.rho_c,
+            r_c: d.r_c,
+            e_c: d.e_c,
+            r_m: d.r_m,
+            i_m: d.i_m,
+            f_m: d.f_m,
+            c_split: d.c_split,
+            d_split: d.d_split,
+            anchor_x: d.anchors.map(|a| a[0]),
+            anchor_y: d.anchors.map(|a| a[1]),
             anchor_dx: [0.0; 4],
             anchor_dy: [0.0; 4],
-            l_0: 7.0,
-            tau_pre: 2000.0,
-            crane_stiffness: ea / 5.0,
-            crane_length: 5.0,
+            l_0: d.l_0,
+            tau_pre: d.tau_pre,
+            // The crane is a cable of the horizontal cables' material: EA / length.
+            crane_stiffness: d.e_c * std::f64::consts::PI * d.r_c * d.r_c / crane_length,
+            crane_length,
             structural_damping: 0.01,
-            g: 9.81,
+            g: d.g,
             rho_air: 1.225,
             c_w: 1.2,
             wind_mode: WindMode::Off,
@@ -161,12 +163,12 @@ impl Default for Params {
             k_b: 5.8e5,
             x_start: 0.0,
             y_start: 0.0,
-            z_start: NOMINAL_HEIGHT,
+            z_start: d.height,
             phi_start: 0.0,
             theta_start: 0.0,
             psi_start: 0.0,
             internal_step: 5e-4,
-            slack_tension: 100.0,
+            slack_tension: d.slack_tension,
         }
     }
 }

@@ -1,13 +1,14 @@
-//! Energy balance (issue 3): with f_m = 0, no structural damping, no wind and constant torques,
+//! Energy balance: with f_m = 0, no structural damping, no wind and constant torques,
 //! the change of the stored energy equals the work of the torques plus the work of the model's
 //! other non-potential terms (the moving crane tip and the drum-catenary coupling of (3-6)).
 
 use fmu_coarse::dynamics::{evaluate, Inputs, State, N};
 use fmu_coarse::energy::{energy, powers};
-use fmu_coarse::integrate::rk4;
 use fmu_coarse::params::Params;
 use fmu_coarse::setup::setup;
 use nalgebra::SVector;
+use printer_physics::integrate::rk4;
+use std::convert::Infallible;
 
 /// State plus the work integrals of the torques, the crane tip and the coupling.
 type Augmented = SVector<f64, { N + 3 }>;
@@ -40,19 +41,20 @@ fn stored_energy_changes_by_the_work_of_the_non_potential_terms() {
         let pw = powers(plant, &x, &inp);
         // Nothing else may do work in this setting.
         assert!(pw.friction == 0.0 && pw.structural == 0.0 && pw.wind == 0.0);
-        Augmented::from_fn(|i, _| match i {
+        Ok::<_, Infallible>(Augmented::from_fn(|i, _| match i {
             i if i < N => rate[i],
             i if i == N => pw.torque,
             i if i == N + 1 => pw.crane_tip,
             _ => pw.coupling,
-        })
+        }))
     };
     let mut y = Augmented::from_fn(|i, _| if i < N { s.start[i] } else { 0.0 });
     let e0 = energy(plant, &s.start);
     // RK4's own energy error falls as dt^5 here: 1e-6 of the scale at 0.25 ms, 1e-8 at 0.1 ms.
     let dt = 1e-4;
     for k in 0..100_000 {
-        y = rk4(&mut f, k as f64 * dt, &y, dt);
+        let Ok(next) = rk4(&mut f, k as f64 * dt, &y, dt);
+        y = next;
     }
     let x = split(&y);
     let e1 = energy(plant, &x);

@@ -6,7 +6,9 @@ use fmu_coarse::integrate::advance;
 use fmu_coarse::linearize::{linearize, LinearModel};
 use fmu_coarse::params::Params;
 use fmu_coarse::setup::damped_plant;
-use nalgebra::DVector;
+use nalgebra::{DVector, SMatrix, SVector};
+use printer_physics::integrate::rk4;
+use std::convert::Infallible;
 
 fn origin(params: &Params) -> LinearModel {
     let plant = damped_plant(params).unwrap();
@@ -112,7 +114,6 @@ fn linear_and_nonlinear_agree_for_a_small_torque_step() {
     let params = Params::default();
     let lm = origin(&params);
     let eq = lm.equilibrium.clone();
-    let n = lm.n();
     // A 1 % step on drums 3 and 4 (the +x side), held for 1 s.
     let mut tau = eq.tau;
     tau[2] += 20.0;
@@ -120,18 +121,18 @@ fn linear_and_nonlinear_agree_for_a_small_torque_step() {
     let du = DVector::from_vec((0..4).map(|i| tau[i] - eq.tau[i]).collect());
     let dt = 5e-4;
     let mut x = eq.state;
-    let mut z = DVector::<f64>::zeros(n);
-    let bu = &lm.b * &du;
-    let f = |v: &DVector<f64>| &lm.a * v + &bu;
+    // The same RK4 on dz/dt = A z + B du, over the 20 states of the plant without deflection.
+    assert_eq!(lm.n(), 20);
+    let a = SMatrix::<f64, 20, 20>::from_column_slice(lm.a.as_slice());
+    let bu = SVector::<f64, 20>::from_column_slice((&lm.b * &du).as_slice());
+    let mut linear = |_t: f64, z: &SVector<f64, 20>| Ok::<_, Infallible>(a * z + bu);
+    let mut z = SVector::<f64, 20>::zeros();
     let (mut worst, mut largest): (f64, f64) = (0.0, 0.0);
     for k in 0..2000 {
-        x = advance(&lm.plant, &x, tau, &mut |_| [0.0; 2], k as f64 * dt, dt, dt);
-        // The same RK4 on dz/dt = A z + B du.
-        let k1 = f(&z);
-        let k2 = f(&(&z + &k1 * (0.5 * dt)));
-        let k3 = f(&(&z + &k2 * (0.5 * dt)));
-        let k4 = f(&(&z + &k3 * dt));
-        z += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
+        let t = k as f64 * dt;
+        x = advance(&lm.plant, &x, tau, &mut |_| [0.0; 2], t, dt, dt).state;
+        let Ok(next) = rk4(&mut linear, t, &z, dt);
+        z = next;
         for j in 0..2 {
             worst = worst.max((x[j] - eq.state[j] - z[j]).abs());
             largest = largest.max(z[j].abs());

@@ -105,7 +105,8 @@ fn a_drum_settles_like_a_damped_second_order_system() {
             i as f64 * dt,
             dt,
             dt,
-        );
+        )
+        .state;
         trace.push(y[DRUM]);
     }
     // Linear prediction: k = r_m^2 EA / l, w_n = sqrt(k / I_m), zeta = f_m / (2 I_m w_n).

@@ -51,6 +51,7 @@
 
 use nalgebra::{Vector2, Vector3, Vector6};
 use printer_physics::platform::{base_points, generalized_force_map, legs, BasePose};
+use printer_physics::platform_dynamics::terms;
 
 use crate::nominal::Nominal;
 use crate::pi::Pi;
@@ -135,10 +136,10 @@ pub fn leg_damping_feed_forward(
 /// Leg forces \[N\] of the fine plant's inverse dynamics (3-65) along the reference: G^-1
 /// (M(q) qdd_ref + b(q, qd_ref)) at the measured pose q, with qd_ref = (v_ref, 0, 0, 0, 0) and
 /// qdd_ref = (a_ref, 0, 0, 0, 0), the level plate moving with the track. M and b are the fine
-/// plant's own (`fmu_fine::dynamics::terms`: the plate and both point masses of every leg, the
-/// legs' gravity at their true heights), so this extends [`leg_feed_forward`]'s m (a_ref, g)
-/// by what that leaves out: the legs' weight and inertia at the tilt the coarse error gives
-/// them. `None` if G is singular.
+/// plant's own ([`terms`]: the plate and both point masses of every leg, the legs' gravity
+/// at their true heights), so this extends [`leg_feed_forward`]'s m (a_ref, g) by what that
+/// leaves out: the legs' weight and inertia at the tilt the coarse error gives them. `None` if
+/// G is singular.
 pub fn leg_inverse_dynamics(
     nominal: &Nominal,
     base: &BasePose,
@@ -148,9 +149,9 @@ pub fn leg_inverse_dynamics(
     let a = base_points(&nominal.platform, base);
     let qd = Vector6::new(vel.x, vel.y, 0.0, 0.0, 0.0, 0.0);
     let qdd = Vector6::new(acc.x, acc.y, 0.0, 0.0, 0.0, 0.0);
-    let terms = fmu_fine::dynamics::terms(&nominal.fine_plant, &a, plate, &qd);
+    let eom = terms(&nominal.fine_plant, &a, plate, &qd);
     let g = generalized_force_map(&a, &nominal.platform.plate_points_local(), plate);
-    g.lu().solve(&(terms.mass * qdd + terms.bias))
+    g.lu().solve(&(eom.mass * qdd + eom.bias))
 }
 
 /// The base pose of the platform from the coarse stage's measured pose.

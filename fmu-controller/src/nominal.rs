@@ -2,19 +2,18 @@
 //!
 //! SPEC 2.5: the controller is never told the misalignment. It starts from the nominal
 //! geometry and, with `identify_anchors`, replaces the anchors by their online estimate
-//! ([`crate::anchors`]); everything else stays nominal. Its constants are the coarse plant's
-//! defaults ([`fmu_coarse::params::Params::default`], turned into anchors and split points by
-//! [`fmu_coarse::plant::Plant::undamped`]) and the fine plant's
-//! ([`fmu_fine::params::Params::default`]: the platform's [`Geometry`] and masses); nothing is
-//! retyped here, so a change of a default in a plant is a change of the controller's model too.
+//! ([`crate::anchors`]); everything else stays nominal. Its constants are the design values
+//! both plants take their defaults from ([`printer_physics::nominal`]), turned into anchors,
+//! split points, cable properties and the platform's equations by the same shared functions
+//! the plants use; nothing is retyped here, so a change of a design value is a change of the
+//! plants' defaults and of the controller's model together.
 
 use nalgebra::{Matrix2x4, Matrix3, Vector3};
 use printer_physics::cable::{wrench_matrix, xy_rows};
 use printer_physics::catenary::CableProperties;
+use printer_physics::nominal::{COARSE, FINE};
 use printer_physics::platform::Geometry;
-
-use fmu_coarse::params::Params;
-use fmu_coarse::plant::Plant;
+use printer_physics::platform_dynamics::Plant;
 
 /// The nominal constants that the control laws use.
 #[derive(Clone, Debug, PartialEq)]
@@ -50,30 +49,27 @@ pub struct Nominal {
     pub g: f64,
     /// The fine plant as its equations of motion see it (inertial data, plate points, the
     /// legs' damping f_p), for the fine stage's inverse dynamics.
-    pub fine_plant: fmu_fine::dynamics::Plant,
+    pub fine_plant: Plant,
 }
 
 impl Default for Nominal {
     fn default() -> Self {
-        let params = Params::default();
-        let plant = Plant::undamped(&params);
-        let fine = fmu_fine::params::Params::default();
         Nominal {
-            anchors: plant.anchors,
-            c0: plant.c0,
-            cable: plant.cable(),
-            l_0: plant.l_0,
-            r_m: plant.r_m,
-            i_m: plant.i_m,
-            f_m: plant.f_m,
-            m_a: plant.m,
-            slack_tension: plant.slack_tension,
-            tau_pre: params.tau_pre,
-            z_a: params.z_start,
-            platform: fine.geometry,
-            plate_mass: fine.m_b + 6.0 * fine.m_2,
-            g: params.g,
-            fine_plant: fine.plant(),
+            anchors: COARSE.anchor_points(),
+            c0: COARSE.split_offsets(),
+            cable: COARSE.cable(),
+            l_0: COARSE.l_0,
+            r_m: COARSE.r_m,
+            i_m: COARSE.i_m,
+            f_m: COARSE.f_m,
+            m_a: COARSE.m_a,
+            slack_tension: COARSE.slack_tension,
+            tau_pre: COARSE.tau_pre,
+            z_a: COARSE.height,
+            platform: FINE.geometry,
+            plate_mass: FINE.carried_mass(),
+            g: COARSE.g,
+            fine_plant: FINE.plant(),
         }
     }
 }

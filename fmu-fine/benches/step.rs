@@ -5,7 +5,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use fmi_export::{Instance, MemorySink};
-use fmu_fine::dynamics::holding_forces;
+use printer_physics::platform_dynamics::holding_forces;
 use fmu_fine::params::Params;
 use fmu_fine::FineStage;
 use printer_physics::platform::{base_points, nominal_plate_pose, BasePose};

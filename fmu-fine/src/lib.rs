@@ -2,12 +2,14 @@
 //!
 //! In the plant-controller loop it takes the coarse stage's pose (the base) and the
 //! controller's six leg forces, and returns the plate's pose, velocities, leg lengths and leg
-//! rates. The physics is the thesis's 3-4 as SPEC 3 corrects it: [`energy`] holds the
-//! Lagrangian as weighted mass points r_k(q) (plate centre, plate axes for the rotation, two
-//! points per leg), [`dynamics`] differentiates their position functions automatically into
-//! Lagrange's equations for point masses, [`integrate`] steps them; the geometry is shared
-//! with the controller in `printer_physics::platform`. [`FineStage`] is the FMI model that
-//! `fmu-fine-export` exports.
+//! rates. The physics is the thesis's 3-4 as SPEC 3 corrects it, shared with the controller's
+//! inverse dynamics in `printer_physics`: `platform_energy` holds the Lagrangian as weighted
+//! mass points r_k(q) (plate centre, plate axes for the rotation, two points per leg),
+//! `platform_dynamics` differentiates their position functions automatically into Lagrange's
+//! equations for point masses, and `platform` holds the geometry. This crate adds the plant's
+//! parameters ([`params`], defaults from `printer_physics::nominal`), [`integrate`], which
+//! steps the equations with the shared RK4, the stroke check ([`stroke`]) and [`FineStage`],
+//! the FMI model that `fmu-fine-export` exports.
 //!
 //! # Modelling choices where thesis and SPEC are silent
 //! - h_AB is the vertical distance between base and plate attachment points at the nominal
@@ -36,8 +38,6 @@
 //! through 0.12 m lever arms makes the tilt slow and lightly damped, and the tilt integral gains
 //! add the phase lag that destabilizes it. Halving K_I for alpha and beta gives -0.019 1/s.
 
-pub mod dynamics;
-pub mod energy;
 pub mod integrate;
 mod model;
 pub mod params;

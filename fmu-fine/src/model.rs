@@ -10,9 +10,9 @@ use nalgebra::{Vector3, Vector6};
 use printer_physics::cable::NOMINAL_HEIGHT;
 use printer_physics::interface::{PLATE_POSE, PLATE_RATE, UNIT_POSE};
 use printer_physics::platform::{base_points, nominal_plate_pose, relative_pose, BasePose};
+use printer_physics::platform_dynamics::{holding_forces, leg_rates, legs, Base};
 use serde::{Deserialize, Serialize};
 
-use crate::dynamics::{holding_forces, leg_rates, legs, Base};
 use crate::integrate::{advance, State};
 use crate::params::Params;
 use crate::stroke::stroke_exceeded;

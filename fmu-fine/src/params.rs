@@ -3,12 +3,11 @@
 //! Validation happens once, at initialization, so that a step never meets a plate wider than
 //! its base or a massless body (whose mass matrix would be singular).
 
-use nalgebra::Vector3;
+use printer_physics::nominal::{FineDesign, FINE};
 use printer_physics::platform::Geometry;
+use printer_physics::platform_dynamics::Plant;
+use printer_physics::platform_energy::Masses;
 use serde::{Deserialize, Serialize};
-
-use crate::dynamics::Plant;
-use crate::energy::Masses;
 
 /// Every parameter of the fine plant. Units: m, rad, kg, kg m^2, N s/m, m/s^2, s.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -42,17 +41,18 @@ pub struct Params {
 }
 
 impl Default for Params {
+    /// The platform as designed ([`FINE`]), with this plant's own stroke and sub-step.
     fn default() -> Self {
         Params {
-            geometry: Geometry::default(),
-            m_b: 4.0,
-            i_b: [1.0; 3],
-            m_1: 0.7,
-            m_2: 0.3,
-            l_1: 0.3,
-            l_2: 0.3,
-            f_p: 50.0,
-            g: 9.81,
+            geometry: FINE.geometry,
+            m_b: FINE.m_b,
+            i_b: FINE.i_b,
+            m_1: FINE.m_1,
+            m_2: FINE.m_2,
+            l_1: FINE.l_1,
+            l_2: FINE.l_2,
+            f_p: FINE.f_p,
+            g: FINE.g,
             leg_length_min: 0.2,
             leg_length_max: 0.6,
             max_substep: DEFAULT_SUBSTEP,
@@ -61,10 +61,9 @@ impl Default for Params {
 }
 
 /// Default internal step: 2.5 ms, two RK4 steps per 5 ms communication step. The fastest plant
-/// mode is the leg damping (rate about 6 f_p / m, some 50 1/s), so lambda h ~ 0.1 and the
-/// RK4 error is ~1e-7 of the motion per step; `substep_convergence` in the tests measures it
-/// (9e-11 m against a ten times finer step; a single 5 ms step gives 1.5e-9 m, above that
-/// test's 1e-9 m bound, and would integrate with the raw communication step).
+/// mode is the leg damping (rate about 6 f_p / m), so lambda h stays far inside RK4's
+/// stability limit; `substep_convergence` in the tests bounds the error against a ten times
+/// finer step (a single 5 ms step would integrate with the raw communication step).
 pub const DEFAULT_SUBSTEP: f64 = 2.5e-3;
 
 /// A parameter that cannot be used, named as in the model description.
@@ -89,26 +88,30 @@ fn require(ok: bool, name: &'static str, why: &str) -> Result<(), ParamError> {
 }
 
 impl Params {
-    /// The inertial data the energies need.
-    pub fn masses(&self) -> Masses {
-        Masses {
+    /// These parameters in the shape of the design values, so that the plant derives its
+    /// equations' constants with the formulas the controller's nominal model uses.
+    pub fn design(&self) -> FineDesign {
+        FineDesign {
+            geometry: self.geometry,
             m_b: self.m_b,
-            i_b: Vector3::from(self.i_b),
+            i_b: self.i_b,
             m_1: self.m_1,
             m_2: self.m_2,
-            c_1: 0.5 * self.l_1,
-            c_2: 0.5 * self.l_2,
+            l_1: self.l_1,
+            l_2: self.l_2,
+            f_p: self.f_p,
             g: self.g,
         }
     }
 
+    /// The inertial data the energies need.
+    pub fn masses(&self) -> Masses {
+        self.design().masses()
+    }
+
     /// The platform as the equations of motion see it with these parameters.
     pub fn plant(&self) -> Plant {
-        Plant {
-            masses: self.masses(),
-            b0: self.geometry.plate_points_local(),
-            f_p: self.f_p,
-        }
+        self.design().plant()
     }
 
     /// Checks every rule; the first broken one is reported with the parameter's name.

@@ -4,8 +4,8 @@
 //! Lagrangian system conserves T + V exactly, so the drift measures the integrator and the
 //! consistency of the differentiated equations with the energies.
 
-use fmu_fine::dynamics::{energy, Base};
-use fmu_fine::energy::kinetic;
+use printer_physics::platform_dynamics::{energy, Base};
+use printer_physics::platform_energy::kinetic;
 use fmu_fine::integrate::{advance, State};
 use fmu_fine::params::Params;
 use nalgebra::{Vector3, Vector6};

@@ -6,8 +6,8 @@
 //! the same M and b on random states, so the point-mass form loses nothing of the SPEC 3
 //! energies.
 
-use fmu_fine::dynamics::{holding_forces, terms, Plant};
-use fmu_fine::energy::Masses;
+use printer_physics::platform_dynamics::{holding_forces, terms, Plant};
+use printer_physics::platform_energy::Masses;
 use fmu_fine::params::Params;
 use nalgebra::{Const, Matrix3, Matrix6, RealField, Vector3, Vector6};
 use num_dual::{Dual64, DualNum, DualSVec64};

@@ -1,8 +1,8 @@
 //! The mass matrix from automatic differentiation: symmetric positive definite over the
 //! workspace, and the quadratic form of the kinetic energy it came from.
 
-use fmu_fine::dynamics::terms;
-use fmu_fine::energy::kinetic;
+use printer_physics::platform_dynamics::terms;
+use printer_physics::platform_energy::kinetic;
 use fmu_fine::params::Params;
 use nalgebra::{Const, SVector, Vector6};
 use num_dual::{Derivative, HyperDualSVec64};

@@ -3,8 +3,8 @@
 //! I w_b' + w_b x I w_b = Q_B^T sum(r_i x f_i e_i). This checks the Coriolis, centripetal
 //! and gyroscopic terms, which energy conservation alone cannot single out.
 
-use fmu_fine::dynamics::{acceleration, Base, Plant};
-use fmu_fine::energy::Masses;
+use printer_physics::platform_dynamics::{acceleration, Base, Plant};
+use printer_physics::platform_energy::Masses;
 use fmu_fine::params::Params;
 use nalgebra::{Matrix3, Vector3, Vector6};
 use printer_physics::platform::{

@@ -8,7 +8,7 @@
 //! that "the moving plate B is going to swing" (8-1). Proportional action alone is stable, and
 //! halving the alpha/beta integral gains restores stability (slowest pair -0.019 1/s).
 
-use fmu_fine::dynamics::{acceleration, holding_forces, Base, Plant};
+use printer_physics::platform_dynamics::{acceleration, holding_forces, Base, Plant};
 use fmu_fine::integrate::{advance, State};
 use fmu_fine::params::Params;
 use nalgebra::{Matrix6, SMatrix, SVector, Vector3, Vector6};

@@ -1,7 +1,7 @@
 //! Statics: inverse-statics leg forces hold the plate, and a tilted base moves the equilibrium
 //! the way the geometry predicts.
 
-use fmu_fine::dynamics::{holding_forces, Base, Plant};
+use printer_physics::platform_dynamics::{holding_forces, Base, Plant};
 use fmu_fine::integrate::{advance, State};
 use fmu_fine::params::Params;
 use nalgebra::{Vector3, Vector6};
@@ -139,7 +139,7 @@ fn holding_forces_balance_the_plate_weight_by_newton_euler() {
     let params = Params::default();
     let geometry = params.geometry;
     let plant = Plant {
-        masses: fmu_fine::energy::Masses {
+        masses: printer_physics::platform_energy::Masses {
             m_1: 0.0,
             m_2: 0.0,
             ..params.masses()

@@ -36,16 +36,9 @@ pub struct Geometry {
 }
 
 impl Default for Geometry {
+    /// The platform as designed, [`crate::nominal::PLATFORM`].
     fn default() -> Self {
-        Geometry {
-            r_a: 0.4,
-            sigma_a: std::f64::consts::FRAC_PI_3,
-            h_a: 1.5,
-            r_b: 0.12,
-            sigma_b: 0.1 * std::f64::consts::PI,
-            h_b: 0.02,
-            h_ab: 0.18,
-        }
+        crate::nominal::PLATFORM
     }
 }
 

@@ -97,7 +97,8 @@ pub fn nonlinear_run(
             k as f64 * ts,
             ts,
             internal_step,
-        );
+        )
+        .state;
         if s.iter().any(|v| !v.is_finite()) || err > 1e3 {
             finite = false;
             break;

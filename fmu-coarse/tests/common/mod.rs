@@ -28,7 +28,7 @@ pub fn run(
     let mut y = *x;
     for i in 0..steps {
         let t = i as f64 * STEP;
-        y = advance(&s.plant, &y, tau(t), &mut wind, t, STEP, internal);
+        y = advance(&s.plant, &y, tau(t), &mut wind, t, STEP, internal).state;
         each(t + STEP, &y);
     }
     y

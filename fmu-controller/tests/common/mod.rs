@@ -180,7 +180,8 @@ impl Coarse {
             t,
             h,
             self.internal_step,
-        );
+        )
+        .state;
     }
 }
 

@@ -1,4 +1,5 @@
-//! Equations of motion of the plate, derived from the mass points of [`crate::energy`] by
+//! Equations of motion of the Stewart-Gough platform's plate, derived from the mass points of
+//! [`crate::platform_energy`] by
 //! automatic differentiation.
 //!
 //! Euler-Lagrange (3-1) with L = T - V, T = 1/2 sum w_k |J_k qd|^2 (J_k = dr_k/dq) and V(q),
@@ -18,7 +19,7 @@
 use nalgebra::{Const, Matrix6, Vector3, Vector6};
 use num_dual::{Dual2_64, DualSVec64};
 
-use crate::energy::{kinetic, potential, Masses, Points};
+use crate::platform_energy::{kinetic, potential, Masses, Points};
 
 /// Why the equations of motion could not be solved.
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
@@ -171,9 +172,8 @@ pub fn acceleration(
 
 /// Solves M x = r ((3-65) for qdd) with the symmetric positive definite mass matrix by
 /// Cholesky, M = L L^T; `None` when a pivot is not positive (M not positive definite, or NaN).
-/// Written out for the fixed 6x6 size because it runs eight times per communication step and
-/// nalgebra's generic factorization and solve took twice as long (0.2 against 0.09 us,
-/// measured).
+/// Written out for the fixed 6x6 size because it runs at every stage of every sub-step, and
+/// nalgebra's generic factorization and solve are slower at this fixed size.
 fn cholesky_solve(m: &Matrix6<f64>, r: &Vector6<f64>) -> Option<Vector6<f64>> {
     let mut l = Matrix6::zeros();
     for j in 0..6 {
@@ -235,7 +235,7 @@ mod tests {
         assert_eq!(cholesky_solve(&indefinite, &r), None);
         assert_eq!(cholesky_solve(&(spd * f64::NAN), &r), None);
     }
-    use printer_physics::platform::{
+    use crate::platform::{
         base_points, generalized_force_map, nominal_plate_pose, BasePose, Geometry,
     };
 
@@ -248,11 +248,11 @@ mod tests {
             ..BasePose::default()
         };
         let a = base_points(&geometry, &pose);
-        let plant = crate::params::Params::default().plant();
+        let plant = crate::nominal::FINE.plant();
         let q = nominal_plate_pose(&geometry, &pose)
             + Vector6::new(-0.04, 0.06, 0.02, 0.12, 0.1, -0.15);
         let legs = legs(&plant, &a, &q);
-        let shared = printer_physics::platform::legs(&a, &plant.b0, &q);
+        let shared = crate::platform::legs(&a, &plant.b0, &q);
         assert!((legs.force_map - generalized_force_map(&a, &plant.b0, &q)).amax() < 1e-15);
         for i in 0..6 {
             assert!((legs.lengths[i] - shared.lengths[i]).abs() < 1e-15);

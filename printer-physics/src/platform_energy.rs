@@ -3,7 +3,7 @@
 //!
 //! The whole model is [`Points::new`] (where each mass sits, as a function of q) and the
 //! weights of [`Points::weighted`]: T = 1/2 sum_k w_k |dr_k/dt|^2 and V = g sum_k m_k z_k.
-//! [`crate::dynamics`] obtains the mass matrix, the Coriolis/centripetal and the gravity terms
+//! [`crate::platform_dynamics`] obtains the mass matrix, the Coriolis/centripetal and the gravity terms
 //! from these position functions by automatic differentiation, and [`kinetic`] and
 //! [`potential`] evaluate the energies from the same functions, so a change here changes the
 //! equations of motion and the energies together. Everything is generic over the number type
@@ -25,7 +25,7 @@
 use nalgebra::{Vector3, Vector6};
 use num_dual::{Dual, DualNum};
 
-/// Inertial data of the plate and the legs.
+/// Inertial data of the plate and the legs ([`crate::nominal::FineDesign::masses`] builds it).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Masses {
     /// Plate mass m_B, kg.
@@ -70,7 +70,7 @@ fn scaled<D: Scalar>(v: &Vector3<D>, c: f64) -> Vector3<D> {
 
 /// The columns of Q_B = Qz(zeta) Qy(beta) Qx(alpha) (3-41): the columns of Qx turned by Qy,
 /// then by Qz, which costs less than two 3x3 products in dual numbers (the model's hottest
-/// part). `printer_physics::rotation::q_b` forms the same matrix but needs a `RealField`,
+/// part). [`crate::rotation::q_b`] forms the same matrix but needs a `RealField`,
 /// which nested dual numbers are not; the unit test `plate_rotation_is_q_b` keeps the two
 /// equal.
 #[inline]
@@ -123,7 +123,7 @@ impl<D: Scalar> Points<D> {
         let centre = Vector3::new(q[0], q[1], q[2]);
         let axes = plate_rotation(q[3], q[4], q[5]);
         // Filled in place: building the array with `from_fn` moves these dual-number structs
-        // (some 1 kB each in the gradient pass) around and measured 50 % slower.
+        // (some kilobytes each in the gradient pass) around, which is slower.
         let rest = Leg {
             plate: centre,
             length: D::zero(),
@@ -206,8 +206,8 @@ mod tests {
     use super::*;
     use nalgebra::Matrix3;
     use num_dual::Dual64;
-    use printer_physics::platform::{base_points, legs, nominal_plate_pose, BasePose, Geometry};
-    use printer_physics::rotation::q_b;
+    use crate::platform::{base_points, legs, nominal_plate_pose, BasePose, Geometry};
+    use crate::rotation::q_b;
 
     fn masses(m_1: f64, m_2: f64, i_b: Vector3<f64>) -> Masses {
         Masses {
