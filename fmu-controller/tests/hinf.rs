@@ -8,6 +8,7 @@ use std::path::Path;
 use common::{Fmu, STEP};
 use fmi_export::Status;
 use fmu_controller::Controller;
+use hinf_file::HinfFile;
 use serde_json::{json, Value};
 
 /// A one-state controller: x[k+1] = 0.5 x[k] + e_x[k], u = C x + D e.
@@ -229,6 +230,27 @@ fn both_shipped_designs_load_and_hold_the_figures_they_were_designed_with() {
         assert!(
             log.contains(&format!("'{design}' of order {order} (gamma {gamma}")),
             "{log}"
+        );
+    }
+}
+
+#[test]
+fn the_shipped_files_are_the_shared_type_and_nothing_of_them_is_lost() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for name in [
+        "resources/hinf.json",
+        "resources/hinf_robust.json",
+        "tests/data/hinf_two_state.json",
+    ] {
+        let text = std::fs::read_to_string(root.join(name)).expect("shipped file");
+        let file: HinfFile = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let content: Value = serde_json::from_str(&text).unwrap();
+        assert_eq!(serde_json::to_value(&file).unwrap(), content, "{name}");
+        // Written as the design tool writes it: the text of the content, keys sorted.
+        assert_eq!(
+            serde_json::to_string(&file).unwrap(),
+            serde_json::to_string(&content).unwrap(),
+            "{name}"
         );
     }
 }

@@ -5,10 +5,10 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use fmi_export::{Instance, MemorySink};
-use printer_physics::platform_dynamics::holding_forces;
 use fmu_fine::params::Params;
 use fmu_fine::FineStage;
 use printer_physics::platform::{base_points, nominal_plate_pose, BasePose};
+use printer_physics::platform_dynamics::holding_forces;
 
 fn instance(max_substep: f64) -> Instance<FineStage> {
     let sink = Box::new(MemorySink::default());

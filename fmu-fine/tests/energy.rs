@@ -4,12 +4,12 @@
 //! Lagrangian system conserves T + V exactly, so the drift measures the integrator and the
 //! consistency of the differentiated equations with the energies.
 
-use printer_physics::platform_dynamics::{energy, Base};
-use printer_physics::platform_energy::kinetic;
 use fmu_fine::integrate::{advance, State};
 use fmu_fine::params::Params;
 use nalgebra::{Vector3, Vector6};
 use printer_physics::platform::{base_points, nominal_plate_pose, BasePose};
+use printer_physics::platform_dynamics::{energy, Base};
+use printer_physics::platform_energy::kinetic;
 
 #[test]
 fn total_energy_is_conserved_over_five_seconds() {

@@ -6,12 +6,12 @@
 //! the same M and b on random states, so the point-mass form loses nothing of the SPEC 3
 //! energies.
 
-use printer_physics::platform_dynamics::{holding_forces, terms, Plant};
-use printer_physics::platform_energy::Masses;
 use fmu_fine::params::Params;
 use nalgebra::{Const, Matrix3, Matrix6, RealField, Vector3, Vector6};
 use num_dual::{Dual64, DualNum, DualSVec64};
 use printer_physics::platform::{base_points, generalized_force_map, nominal_plate_pose, BasePose};
+use printer_physics::platform_dynamics::{holding_forces, terms, Plant};
+use printer_physics::platform_energy::Masses;
 use printer_physics::rotation::{rot_x, rot_y, rot_z};
 
 /// The number types of the oracle (it needs `RealField` for the shared rotations).

@@ -1,12 +1,12 @@
 //! The mass matrix from automatic differentiation: symmetric positive definite over the
 //! workspace, and the quadratic form of the kinetic energy it came from.
 
-use printer_physics::platform_dynamics::terms;
-use printer_physics::platform_energy::kinetic;
 use fmu_fine::params::Params;
 use nalgebra::{Const, SVector, Vector6};
 use num_dual::{Derivative, HyperDualSVec64};
 use printer_physics::platform::{base_points, nominal_plate_pose, BasePose};
+use printer_physics::platform_dynamics::terms;
+use printer_physics::platform_energy::kinetic;
 
 type Hessian = HyperDualSVec64<6, 6>;
 

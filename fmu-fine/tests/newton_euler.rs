@@ -3,13 +3,13 @@
 //! I w_b' + w_b x I w_b = Q_B^T sum(r_i x f_i e_i). This checks the Coriolis, centripetal
 //! and gyroscopic terms, which energy conservation alone cannot single out.
 
-use printer_physics::platform_dynamics::{acceleration, Base, Plant};
-use printer_physics::platform_energy::Masses;
 use fmu_fine::params::Params;
 use nalgebra::{Matrix3, Vector3, Vector6};
 use printer_physics::platform::{
     angular_rate_map, base_points, nominal_plate_pose, wrench_map, BasePose,
 };
+use printer_physics::platform_dynamics::{acceleration, Base, Plant};
+use printer_physics::platform_energy::Masses;
 use printer_physics::rotation::q_b;
 
 /// Body angular velocity from the Euler-angle rates, Q_B^T E(q) [alpha' beta' zeta']^T.

@@ -8,11 +8,11 @@
 //! that "the moving plate B is going to swing" (8-1). Proportional action alone is stable, and
 //! halving the alpha/beta integral gains restores stability (slowest pair -0.019 1/s).
 
-use printer_physics::platform_dynamics::{acceleration, holding_forces, Base, Plant};
 use fmu_fine::integrate::{advance, State};
 use fmu_fine::params::Params;
 use nalgebra::{Matrix6, SMatrix, SVector, Vector3, Vector6};
 use printer_physics::platform::{base_points, generalized_force_map, nominal_plate_pose, BasePose};
+use printer_physics::platform_dynamics::{acceleration, holding_forces, Base, Plant};
 
 fn gains() -> (Matrix6<f64>, Matrix6<f64>) {
     let kp = Matrix6::from_diagonal(&Vector6::new(

@@ -1,11 +1,11 @@
 //! Statics: inverse-statics leg forces hold the plate, and a tilted base moves the equilibrium
 //! the way the geometry predicts.
 
-use printer_physics::platform_dynamics::{holding_forces, Base, Plant};
 use fmu_fine::integrate::{advance, State};
 use fmu_fine::params::Params;
 use nalgebra::{Vector3, Vector6};
 use printer_physics::platform::{base_points, nominal_plate_pose, relative_pose, BasePose};
+use printer_physics::platform_dynamics::{holding_forces, Base, Plant};
 
 fn settle(
     plant: &Plant,

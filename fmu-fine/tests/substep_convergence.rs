@@ -1,11 +1,11 @@
 //! The default internal step (2.5 ms, two RK4 steps per communication step) against a ten
 //! times finer one on a lively motion: leg forces 20 % off the holding forces, a moving start.
 
-use printer_physics::platform_dynamics::{holding_forces, Base};
 use fmu_fine::integrate::{advance, State};
 use fmu_fine::params::{Params, DEFAULT_SUBSTEP};
 use nalgebra::{Vector3, Vector6};
 use printer_physics::platform::{base_points, nominal_plate_pose, BasePose};
+use printer_physics::platform_dynamics::{holding_forces, Base};
 
 #[test]
 fn default_substep_agrees_with_a_ten_times_finer_one() {

@@ -102,8 +102,7 @@ impl CoarseDesign {
 
     /// The anchors a_i at their height.
     pub fn anchor_points(&self) -> [Vector3<f64>; 4] {
-        self.anchors
-            .map(|[x, y]| Vector3::new(x, y, self.height))
+        self.anchors.map(|[x, y]| Vector3::new(x, y, self.height))
     }
 }
 

@@ -204,10 +204,10 @@ pub fn potential<D: Scalar>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use nalgebra::Matrix3;
-    use num_dual::Dual64;
     use crate::platform::{base_points, legs, nominal_plate_pose, BasePose, Geometry};
     use crate::rotation::q_b;
+    use nalgebra::Matrix3;
+    use num_dual::Dual64;
 
     fn masses(m_1: f64, m_2: f64, i_b: Vector3<f64>) -> Masses {
         Masses {

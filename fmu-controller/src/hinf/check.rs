@@ -3,16 +3,9 @@
 
 use nalgebra::DMatrix;
 
-use super::{HinfError, HinfFile, Realization, Signal, FORMAT, VERSION};
+use hinf_file::{HinfFile, Realization, Signal, FORMAT, INPUTS, OUTPUTS, VERSION};
 
-/// Inputs and outputs the controller must have, in order, with their units.
-const INPUTS: [(&str, &str); 2] = [("e_x", "m"), ("e_y", "m")];
-const OUTPUTS: [(&str, &str); 4] = [
-    ("tau_1", "N.m"),
-    ("tau_2", "N.m"),
-    ("tau_3", "N.m"),
-    ("tau_4", "N.m"),
-];
+use super::HinfError;
 
 fn invalid(what: impl Into<String>) -> HinfError {
     HinfError::Invalid(what.into())

@@ -7,54 +7,18 @@
 //! own. Without that file `enable_hinf = true` is refused, so a run never pretends to have a
 //! controller it does not have.
 //!
-//! # File format (`hinf.json`, version 1)
-//!
-//! One JSON object; matrices are arrays of rows (row-major), every number finite:
-//!
-//! ```json
-//! {
-//!   "format": "printer-hinf-controller",
-//!   "version": 1,
-//!   "description": "free text: plant, weights, who made it and how",
-//!   "inputs":  [{"name": "e_x", "unit": "m"}, {"name": "e_y", "unit": "m"}],
-//!   "outputs": [{"name": "tau_1", "unit": "N.m"}, {"name": "tau_2", "unit": "N.m"},
-//!               {"name": "tau_3", "unit": "N.m"}, {"name": "tau_4", "unit": "N.m"}],
-//!   "continuous": {"a": [[...]], "b": [[...]], "c": [[...]], "d": [[...]]},
-//!   "discrete": {"sample_time": 0.005, "method": "tustin",
-//!                "a": [[...]], "b": [[...]], "c": [[...]], "d": [[...]]},
-//!   "design": {"gamma": 0.359, "gamma_optimal": 0.355, "order": 26, "figures": {...}}
-//! }
-//! ```
-//!
-//! - Inputs, in this order: e_x = x_ref - x_A and e_y = y_ref - y_A \[m\], the coarse tracking
-//!   error (thesis Fig. 5-10: the controller sees r - y).
-//! - Outputs, in this order: the four drum torques [N m] added to the other coarse terms
-//!   (cables numbered as SPEC 2.1).
-//! - `continuous`: x' = A x + B e, u = C x + D e, the synthesized controller (n states), kept
-//!   for analysis and for re-discretization.
-//! - `discrete`: `x[k+1] = A x[k] + B e[k]`, `u[k] = C x[k] + D e[k]` at `sample_time` \[s\] (the
-//!   5 ms communication step); `method` is `"tustin"` or `"zoh"`. This is what runs: the
-//!   output uses the error of the same instant (D, direct feedthrough), the state advances in
-//!   the step with the error held.
-//! - `design`: `gamma` (achieved closed-loop H-infinity norm of the generalized plant),
-//!   `gamma_optimal` (the optimum found, optional), `order` (= n), and `figures`, any JSON
-//!   object of further design figures (NS/NP/RS/RP margins, crossover frequencies, ...), kept
-//!   verbatim for reports.
-//!
-//! Both realizations must have the same order n; A is n x n, B n x 2, C 4 x n, D 4 x 2.
+//! The file's format is crate `hinf-file`'s [`HinfFile`], the type the robust-design tools
+//! write; the `check` module holds the rules the controller needs its content to follow, so
+//! that running it can never fail on its content.
 
 use std::path::{Path, PathBuf};
 
-use serde::{Deserialize, Serialize};
+use hinf_file::HinfFile;
 
 /// The shipped nominal design (thesis 5-4-9, W_e of 5-59), in the FMU's resources folder.
 pub const HINF_FILE: &str = "hinf.json";
 /// The shipped robust design (thesis 5-4-10, W_e of 5-67 and the uncertainty channel of 5-52).
 pub const HINF_ROBUST_FILE: &str = "hinf_robust.json";
-/// The `format` tag of the file.
-pub const FORMAT: &str = "printer-hinf-controller";
-/// The file version this code reads.
-pub const VERSION: u32 = 1;
 
 /// Why the H-infinity controller cannot be used.
 #[derive(Debug, thiserror::Error)]
@@ -102,77 +66,6 @@ pub enum HinfError {
         /// Step of the master \[s\].
         found: f64,
     },
-}
-
-/// One signal of the controller's interface.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Signal {
-    /// Its name.
-    pub name: String,
-    /// Its unit.
-    pub unit: String,
-}
-
-/// A realization x' = A x + B u (or x[k+1] = ...), y = C x + D u, as arrays of rows.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Realization {
-    /// A, n x n.
-    pub a: Vec<Vec<f64>>,
-    /// B, n x 2.
-    pub b: Vec<Vec<f64>>,
-    /// C, 4 x n.
-    pub c: Vec<Vec<f64>>,
-    /// D, 4 x 2.
-    pub d: Vec<Vec<f64>>,
-}
-
-/// The discretized realization.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Discrete {
-    /// Sample time \[s\].
-    pub sample_time: f64,
-    /// `tustin` or `zoh`.
-    pub method: String,
-    /// The matrices.
-    #[serde(flatten)]
-    pub realization: Realization,
-}
-
-/// Design figures.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Design {
-    /// Achieved gamma.
-    pub gamma: f64,
-    /// Optimal gamma, when known.
-    #[serde(default)]
-    pub gamma_optimal: Option<f64>,
-    /// Controller order.
-    pub order: usize,
-    /// Further figures, verbatim.
-    #[serde(default)]
-    pub figures: serde_json::Value,
-}
-
-/// The whole file.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub struct HinfFile {
-    /// Must be [`FORMAT`].
-    pub format: String,
-    /// Must be [`VERSION`].
-    pub version: u32,
-    /// Free text.
-    #[serde(default)]
-    pub description: String,
-    /// e_x, e_y in m.
-    pub inputs: Vec<Signal>,
-    /// Four torques in N.m.
-    pub outputs: Vec<Signal>,
-    /// The synthesized controller.
-    pub continuous: Realization,
-    /// The one that runs.
-    pub discrete: Discrete,
-    /// Figures.
-    pub design: Design,
 }
 
 mod check;

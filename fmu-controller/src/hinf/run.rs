@@ -8,8 +8,10 @@
 use nalgebra::{DMatrix, DVector, Vector2, Vector4};
 use serde::{Deserialize, Serialize};
 
+use hinf_file::HinfFile;
+
 use super::check::check;
-use super::{HinfError, HinfFile};
+use super::HinfError;
 
 /// A loaded H-infinity controller with its state.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

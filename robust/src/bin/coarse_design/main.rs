@@ -23,7 +23,7 @@
 //!    four corners; reports the cable tensions over the grid against `--tension-limit`.
 //! 5. Discretizes the controller for 5 ms (Tustin), checks the discrete loop with the ZOH plant,
 //!    and writes `hinf.json` (or `hinf_robust.json`) in the controller FMU's format
-//!    (fmu-controller `hinf` module).
+//!    (crate `hinf-file`).
 //!
 //! Options: `--pose X Y` designs at another pose (a controller per region, or one point of a
 //! gain-scheduling grid: SPEC 5 shows one LTI controller cannot be proven robust over the whole
@@ -196,8 +196,8 @@ fn main() -> Result<()> {
         figures["nonlinear"] = nonlinear::figures(&plant, &params, &kd)?;
     }
     figures["total_seconds"] = json!(t_all.elapsed().as_secs_f64());
-    let file = controller_file(&args, &weights, design, k, &kd, &figures);
-    println!("{}", serde_json::to_string_pretty(&file["design"])?);
+    let file = controller_file(&args, &weights, design, k, &kd, figures);
+    println!("{}", serde_json::to_string_pretty(&file.design)?);
     if let Some(out) = &args.out {
         std::fs::write(out, serde_json::to_string(&file)?)?;
     }
