@@ -1,85 +1,15 @@
-//! The coarse stage through the export layer's safe harness (`fmi_export::Instance`): the same
-//! code the exported CoarseStage.fmu runs, minus the C pointers.
+//! The coarse stage through the export layer's safe harness (`fmi_export::Instance`, driven by
+//! name with `fmi-test`): the same code the exported CoarseStage.fmu runs, minus the C
+//! pointers.
 
-use std::sync::{Arc, Mutex};
-
-use fmi_export::{Causality, Instance, LogLevel, LogSink, Status};
+use fmi_export::{Causality, LogLevel, Status};
+use fmi_test::Fmu;
 use fmu_coarse::CoarseStage;
-
-#[derive(Clone, Default)]
-struct SharedLog(Arc<Mutex<Vec<(LogLevel, String)>>>);
-
-impl LogSink for SharedLog {
-    fn log(&mut self, level: LogLevel, _category: &str, message: &str) {
-        self.0.lock().unwrap().push((level, message.to_string()));
-    }
-}
-
-impl SharedLog {
-    fn all(&self) -> Vec<(LogLevel, String)> {
-        self.0.lock().unwrap().clone()
-    }
-}
-
-struct Fmu {
-    i: Instance<CoarseStage>,
-    log: SharedLog,
-    t: f64,
-}
-
-impl Fmu {
-    fn new() -> Self {
-        let log = SharedLog::default();
-        let i = Instance::new("coarse", None, Box::new(log.clone()), false).expect("valid table");
-        Fmu { i, log, t: 0.0 }
-    }
-
-    fn vr(&self, name: &str) -> u32 {
-        self.i
-            .table()
-            .by_name(name)
-            .unwrap_or_else(|| panic!("no variable {name}"))
-            .0
-    }
-
-    fn set(&mut self, name: &str, x: f64) -> Status {
-        let vr = self.vr(name);
-        self.i.set_real(&[vr], &[x])
-    }
-
-    fn get(&mut self, name: &str) -> f64 {
-        let vr = self.vr(name);
-        let mut out = [f64::NAN];
-        assert_eq!(self.i.get_real(&[vr], &mut out), Status::Ok, "get {name}");
-        out[0]
-    }
-
-    fn flag(&mut self, name: &str) -> bool {
-        let vr = self.vr(name);
-        let mut out = [false];
-        self.i.get_boolean(&[vr], &mut out);
-        out[0]
-    }
-
-    fn init(&mut self) -> Status {
-        assert_eq!(self.i.enter_initialization_mode(), Status::Ok);
-        self.i.exit_initialization_mode()
-    }
-
-    fn steps(&mut self, n: usize, h: f64) -> Status {
-        let mut worst = Status::Ok;
-        for _ in 0..n {
-            worst = worst.max(self.i.do_step(self.t, h));
-            self.t += h;
-        }
-        worst
-    }
-}
 
 #[test]
 fn spec_7_names_exist_with_their_causality() {
-    let f = Fmu::new();
-    let t = f.i.table();
+    let f = Fmu::<CoarseStage>::new(None);
+    let t = f.inst.table();
     let check = |names: &[&str], c: Causality| {
         for n in names {
             let (_, v) = t.by_name(n).unwrap_or_else(|| panic!("{n} missing"));
@@ -155,8 +85,8 @@ fn spec_7_names_exist_with_their_causality() {
 
 #[test]
 fn defaults_rest_at_the_origin_for_ten_seconds() {
-    let mut f = Fmu::new();
-    assert_eq!(f.init(), Status::Ok);
+    let mut f = Fmu::<CoarseStage>::new(None);
+    assert_eq!(f.initialize(), Status::Ok);
     assert!((f.get("tau_eq_1") - 2000.0).abs() < 1e-6);
     assert!((f.get("tension_1") - 20000.0).abs() < 1e-3);
     assert!((f.get("r_m") - 0.1).abs() < 1e-15);
@@ -169,16 +99,16 @@ fn defaults_rest_at_the_origin_for_ten_seconds() {
     assert!((f.get("z_A") - 1.5).abs() < 1e-9);
     let sag = f.get("sag_3");
     assert!(sag > 5e-4 && sag < 2e-3, "sag {sag}");
-    assert!(!f.flag("slack"));
+    assert!(!f.get_bool("slack"));
     assert_eq!(f.get("F_wind_x"), 0.0);
 }
 
 #[test]
 fn off_centre_start_rests_under_its_equilibrium_torques() {
-    let mut f = Fmu::new();
+    let mut f = Fmu::<CoarseStage>::new(None);
     f.set("x_A_start", 2.0);
     f.set("y_A_start", -1.0);
-    assert_eq!(f.init(), Status::Ok);
+    assert_eq!(f.initialize(), Status::Ok);
     let tau: Vec<f64> = (1..=4).map(|i| f.get(&format!("tau_eq_{i}"))).collect();
     assert!(
         tau.iter().all(|&t| t >= 2000.0 - 1e-6) && tau.iter().any(|&t| t > 2100.0),
@@ -209,10 +139,10 @@ fn bad_parameters_are_refused_at_initialization_by_name() {
         ("k_b", 0.0),
         ("rho_c", -1000.0),
     ] {
-        let mut f = Fmu::new();
+        let mut f = Fmu::<CoarseStage>::new(None);
         assert_eq!(f.set(name, value), Status::Ok);
-        assert_eq!(f.init(), Status::Error, "{name} = {value} accepted");
-        let log = f.log.all();
+        assert_eq!(f.initialize(), Status::Error, "{name} = {value} accepted");
+        let log = f.log.messages();
         let (level, msg) = log.last().expect("a message");
         assert_eq!(*level, LogLevel::Error);
         assert!(msg.contains(&format!("parameter {name} ")), "{msg}");
@@ -221,27 +151,27 @@ fn bad_parameters_are_refused_at_initialization_by_name() {
 
 #[test]
 fn a_start_outside_the_workspace_is_refused_by_name() {
-    let mut f = Fmu::new();
+    let mut f = Fmu::<CoarseStage>::new(None);
     f.set("y_A_start", 5.0);
-    assert_eq!(f.init(), Status::Error);
-    assert!(f.log.all().last().unwrap().1.contains("y_A_start"));
+    assert_eq!(f.initialize(), Status::Error);
+    assert!(f.log.messages().last().unwrap().1.contains("y_A_start"));
 }
 
 #[test]
 fn an_unknown_wind_mode_is_refused_by_name() {
-    let mut f = Fmu::new();
+    let mut f = Fmu::<CoarseStage>::new(None);
     let vr = f.vr("wind_mode");
-    f.i.set_string(&[vr], &["gusty"]);
-    assert_eq!(f.init(), Status::Error);
-    assert!(f.log.all().last().unwrap().1.contains("wind_mode"));
+    f.inst.set_string(&[vr], &["gusty"]);
+    assert_eq!(f.initialize(), Status::Error);
+    assert!(f.log.messages().last().unwrap().1.contains("wind_mode"));
 }
 
 #[test]
 fn a_nan_torque_is_refused() {
-    let mut f = Fmu::new();
-    f.init();
+    let mut f = Fmu::<CoarseStage>::new(None);
+    f.initialize();
     assert_eq!(f.set("tau_2", f64::NAN), Status::Error);
-    assert!(f.log.all().last().unwrap().1.contains("tau_2"));
+    assert!(f.log.messages().last().unwrap().1.contains("tau_2"));
     // The previous value is kept and the instance goes on.
     assert_eq!(f.steps(1, 0.005), Status::Ok);
     assert!(f.get("x_A").is_finite());
@@ -249,10 +179,10 @@ fn a_nan_torque_is_refused() {
 
 #[test]
 fn external_wind_pushes_the_unit_downwind() {
-    let mut f = Fmu::new();
+    let mut f = Fmu::<CoarseStage>::new(None);
     let vr = f.vr("wind_mode");
-    f.i.set_string(&[vr], &["external"]);
-    f.init();
+    f.inst.set_string(&[vr], &["external"]);
+    f.initialize();
     f.set("wind_speed", 10.0);
     f.set("wind_direction", std::f64::consts::FRAC_PI_2);
     // Direct feedthrough: the force follows the input at once.
@@ -266,12 +196,12 @@ fn external_wind_pushes_the_unit_downwind() {
 #[test]
 fn same_wind_seed_same_run_other_seed_other_run() {
     let run = |seed: i32| {
-        let mut f = Fmu::new();
+        let mut f = Fmu::<CoarseStage>::new(None);
         let vr = f.vr("wind_mode");
-        f.i.set_string(&[vr], &["model"]);
+        f.inst.set_string(&[vr], &["model"]);
         let vs = f.vr("wind_seed");
-        f.i.set_integer(&[vs], &[seed]);
-        f.init();
+        f.inst.set_integer(&[vs], &[seed]);
+        f.initialize();
         f.steps(400, 0.005);
         (f.get("x_A"), f.get("wind_speed_actual"))
     };
@@ -283,8 +213,8 @@ fn same_wind_seed_same_run_other_seed_other_run() {
 
 #[test]
 fn slack_cables_are_reported_once_and_carry_nothing() {
-    let mut f = Fmu::new();
-    f.init();
+    let mut f = Fmu::<CoarseStage>::new(None);
+    f.initialize();
     // The torques drop to zero: the drums unwind until every cable is slack.
     for i in 1..=4 {
         f.set(&format!("tau_{i}"), 0.0);
@@ -305,7 +235,7 @@ fn slack_cables_are_reported_once_and_carry_nothing() {
             assert!(f.get(name).is_finite(), "{name} not finite");
         }
     }
-    assert!(f.flag("slack"));
+    assert!(f.get_bool("slack"));
     for i in 1..=4 {
         assert_eq!(f.get(&format!("tension_{i}")), 0.0);
     }
@@ -318,7 +248,7 @@ fn slack_cables_are_reported_once_and_carry_nothing() {
     );
     let warnings: Vec<String> = f
         .log
-        .all()
+        .messages()
         .into_iter()
         .filter(|(l, _)| *l == LogLevel::Warning)
         .map(|m| m.1)
@@ -341,7 +271,7 @@ fn slack_cables_are_reported_once_and_carry_nothing() {
         f.set(&format!("tau_{i}"), 2000.0);
     }
     f.steps(400, 0.005);
-    assert!(!f.flag("slack"));
+    assert!(!f.get_bool("slack"));
     assert!(
         (f.get("tension_1") - 20000.0).abs() < 100.0,
         "{}",
@@ -351,20 +281,20 @@ fn slack_cables_are_reported_once_and_carry_nothing() {
 
 #[test]
 fn saved_states_continue_bit_for_bit() {
-    let mut f = Fmu::new();
+    let mut f = Fmu::<CoarseStage>::new(None);
     let vr = f.vr("wind_mode");
-    f.i.set_string(&[vr], &["model"]);
-    f.init();
+    f.inst.set_string(&[vr], &["model"]);
+    f.initialize();
     f.set("tau_3", 2300.0);
     f.steps(100, 0.005);
-    let saved = f.i.snapshot().ok().unwrap();
-    let bytes = f.i.serialize(&saved).ok().unwrap();
-    let t_saved = f.t;
+    let saved = f.inst.snapshot().ok().unwrap();
+    let bytes = f.inst.serialize(&saved).ok().unwrap();
+    let t_saved = f.time;
     f.steps(100, 0.005);
     let first = (f.get("x_A"), f.get("phi_m_3"), f.get("F_wind_y"));
-    let restored = f.i.deserialize(&bytes).ok().unwrap();
-    assert_eq!(f.i.restore(&restored), Status::Ok);
-    f.t = t_saved;
+    let restored = f.inst.deserialize(&bytes).ok().unwrap();
+    assert_eq!(f.inst.restore(&restored), Status::Ok);
+    f.time = t_saved;
     f.steps(100, 0.005);
     let second = (f.get("x_A"), f.get("phi_m_3"), f.get("F_wind_y"));
     assert_eq!(first.0.to_bits(), second.0.to_bits());
@@ -374,10 +304,10 @@ fn saved_states_continue_bit_for_bit() {
 
 #[test]
 fn support_deflection_rests_with_the_anchors_pulled_in() {
-    let mut f = Fmu::new();
+    let mut f = Fmu::<CoarseStage>::new(None);
     let vr = f.vr("deflection_enabled");
-    f.i.set_boolean(&[vr], &[true]);
-    assert_eq!(f.init(), Status::Ok);
+    f.inst.set_boolean(&[vr], &[true]);
+    assert_eq!(f.initialize(), Status::Ok);
     // k_b x = H: 20 kN / 5.8e5 N/m = 3.4 cm towards the unit.
     let d = f.get("deflection_2");
     assert!((d - 20000.0 / 5.8e5).abs() < 1e-4, "{d}");
@@ -389,8 +319,8 @@ fn support_deflection_rests_with_the_anchors_pulled_in() {
 fn odd_communication_steps_give_the_same_motion() {
     // The internal step is the plant's own: 5 ms steps and 1.25 ms steps agree closely.
     let run = |h: f64, n: usize| {
-        let mut f = Fmu::new();
-        f.init();
+        let mut f = Fmu::<CoarseStage>::new(None);
+        f.initialize();
         f.set("tau_4", 2200.0);
         f.steps(n, h);
         f.get("x_A")

@@ -36,7 +36,7 @@ fn an_unknown_track_is_refused_at_initialization() {
 fn a_speed_outside_the_printing_range_is_refused_naming_it() {
     for speed in [0.6, 0.049, -0.1] {
         let mut c = fresh();
-        assert_eq!(c.set(&[("speed", speed)]), Status::Error);
+        assert_eq!(c.set_reals(&[("speed", speed)]), Status::Error);
         let log = c.log.text();
         assert!(
             log.contains(&format!("speed = {speed} is outside its range [0.05, 0.5]")),
@@ -44,7 +44,7 @@ fn a_speed_outside_the_printing_range_is_refused_naming_it() {
         );
     }
     let mut c = fresh();
-    assert_eq!(c.set(&[("speed", 0.5)]), Status::Ok);
+    assert_eq!(c.set_reals(&[("speed", 0.5)]), Status::Ok);
     assert_eq!(c.initialize(), Status::Ok, "{}", c.log.text());
 }
 
@@ -57,7 +57,7 @@ fn non_finite_measurements_are_refused() {
         ("phi_m_3", f64::INFINITY),
         ("beta_B", f64::NEG_INFINITY),
     ] {
-        assert_eq!(c.set(&[(name, value)]), Status::Error);
+        assert_eq!(c.set_reals(&[(name, value)]), Status::Error);
         assert!(
             c.log
                 .text()
@@ -72,7 +72,7 @@ fn non_finite_measurements_are_refused() {
 fn measurements_that_overflow_the_commands_are_refused_not_passed_on() {
     let mut c = fresh();
     assert_eq!(c.initialize(), Status::Ok);
-    assert_eq!(c.set(&[("x_A", 1e308)]), Status::Ok);
+    assert_eq!(c.set_reals(&[("x_A", 1e308)]), Status::Ok);
     let vr = c.vr("tau_1");
     let mut out = [0.0];
     assert_eq!(c.inst.get_real(&[vr], &mut out), Status::Error);
@@ -113,7 +113,7 @@ fn bad_gains_and_limits_are_named() {
         ),
     ] {
         let mut c = fresh();
-        assert_eq!(c.set(&[(name, value)]), Status::Ok);
+        assert_eq!(c.set_reals(&[(name, value)]), Status::Ok);
         assert_eq!(c.initialize(), Status::Error, "{name}");
         assert!(c.log.text().contains(why), "{name}: {}", c.log.text());
     }

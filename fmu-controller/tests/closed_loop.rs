@@ -54,7 +54,7 @@ fn the_literal_5_76_is_unstable_at_the_5_ms_step() {
     let mut literal = common::Fmu::<fmu_controller::Controller>::new(None);
     let status = [
         literal.set_string("trajectory", "circle"),
-        literal.set(&[("ff_lookahead", 0.0), ("ff_stiffness_gain", 1.0)]),
+        literal.set_reals(&[("ff_lookahead", 0.0), ("ff_stiffness_gain", 1.0)]),
         literal.set_bool("enable_fine", false),
         literal.initialize(),
     ];

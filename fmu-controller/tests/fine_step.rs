@@ -32,7 +32,7 @@ fn step_response(kd: Vector6<f64>) -> Response {
     let n = Nominal::default();
     let mut plant = Fmu::<FineStage>::new(None);
     let base = [("z_A", n.z_a), ("x_A", 0.0), ("y_A", 0.0)];
-    assert_eq!(plant.set(&base), fmi_export::Status::Ok);
+    assert_eq!(plant.set_reals(&base), fmi_export::Status::Ok);
     assert!(
         plant.initialize() <= fmi_export::Status::Warning,
         "{}",
@@ -48,7 +48,7 @@ fn step_response(kd: Vector6<f64>) -> Response {
         let e_rate = plate_error_rate(&Vector2::zeros(), &rate);
         let f = leg_forces(&n, (&pi, &kd), &pose, &q, (&e, &e_rate));
         let forces: Vec<(&str, f64)> = FORCE.iter().copied().zip(f.iter().copied()).collect();
-        assert_eq!(plant.set(&forces), fmi_export::Status::Ok);
+        assert_eq!(plant.set_reals(&forces), fmi_export::Status::Ok);
         assert!(plant.inst.do_step(k as f64 * STEP, STEP) <= fmi_export::Status::Warning);
         pi.advance(&e, STEP, false);
         history.push((k as f64 * STEP, e));

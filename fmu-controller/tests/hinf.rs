@@ -62,7 +62,7 @@ fn a_one_state_controller_runs_as_its_equations_say() {
         c.log.text()
     );
     // The unit sits 1 cm left of the reference and 2 cm below it.
-    assert_eq!(c.set(&[("x_A", -0.01), ("y_A", -0.02)]), Status::Ok);
+    assert_eq!(c.set_reals(&[("x_A", -0.01), ("y_A", -0.02)]), Status::Ok);
     // t = 0: the state is zero, u = D e.
     assert!((c.get("tau_hinf_1") - 0.1).abs() < 1e-15);
     assert!((c.get("tau_hinf_2") - 0.2).abs() < 1e-15);
@@ -194,10 +194,13 @@ fn a_serialized_snapshot_restores_every_state_bit_for_bit() {
         assert_eq!(c.set_bool(name, true), Status::Ok);
     }
     assert_eq!(c.set_string("trajectory", "full_story"), Status::Ok);
-    assert_eq!(c.set(&[("tau_min", -1e6), ("tau_max", 1e6)]), Status::Ok);
+    assert_eq!(
+        c.set_reals(&[("tau_min", -1e6), ("tau_max", 1e6)]),
+        Status::Ok
+    );
     assert_eq!(c.initialize(), Status::Ok, "{}", c.log.text());
     assert_eq!(
-        c.set(&[("x_A", -0.01), ("y_A", 0.003), ("x_B", 0.002)]),
+        c.set_reals(&[("x_A", -0.01), ("y_A", 0.003), ("x_B", 0.002)]),
         Status::Ok
     );
     let names = ["tau_1", "tau_hinf_4", "tau_pi_2", "f_3", "x_ref"];

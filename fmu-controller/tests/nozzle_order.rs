@@ -24,7 +24,10 @@ const SECONDS: f64 = 40.0;
 fn before() -> Fmu<Controller> {
     let mut c = Fmu::<Controller>::new(None);
     assert_eq!(c.set_string("trajectory", "square"), Status::Ok);
-    assert_eq!(c.set(&[("speed", 0.5), ("f_p_ff_B", 0.0)]), Status::Ok);
+    assert_eq!(
+        c.set_reals(&[("speed", 0.5), ("f_p_ff_B", 0.0)]),
+        Status::Ok
+    );
     for name in ["fine_pi_sampled", "fine_ff_dynamics", "identify_anchors"] {
         assert_eq!(c.set_bool(name, false), Status::Ok);
     }
@@ -42,8 +45,8 @@ fn improved(f_p: f64) -> Fmu<Controller> {
 fn improved_with(settings: &[(&str, f64)]) -> Fmu<Controller> {
     let mut c = Fmu::<Controller>::new(None);
     assert_eq!(c.set_string("trajectory", "square"), Status::Ok);
-    assert_eq!(c.set(&[("speed", 0.5)]), Status::Ok);
-    assert_eq!(c.set(settings), Status::Ok);
+    assert_eq!(c.set_reals(&[("speed", 0.5)]), Status::Ok);
+    assert_eq!(c.set_reals(settings), Status::Ok);
     assert!(c.initialize() <= Status::Warning, "{}", c.log.text());
     c
 }

@@ -1,91 +1,46 @@
 //! The fine stage through the FMI layer's in-process harness: SPEC 7 names, initial pose,
 //! refusal of bad inputs and parameters, the stroke flag and snapshots.
 
-use std::sync::{Arc, Mutex};
-
-use fmi_export::{Instance, LogLevel, LogSink, Start, Status};
+use fmi_export::{Start, Status};
+use fmi_test::Fmu;
 use fmu_fine::FineStage;
-
-#[derive(Clone, Default)]
-struct SharedLog(Arc<Mutex<Vec<(LogLevel, String)>>>);
-impl LogSink for SharedLog {
-    fn log(&mut self, level: LogLevel, _category: &str, message: &str) {
-        self.0.lock().unwrap().push((level, message.to_string()));
-    }
-}
-
-fn instance() -> (Instance<FineStage>, SharedLog) {
-    let log = SharedLog::default();
-    (
-        Instance::new("fine", None, Box::new(log.clone()), false).unwrap(),
-        log,
-    )
-}
-
-fn vr(fmu: &Instance<FineStage>, name: &str) -> u32 {
-    fmu.table()
-        .by_name(name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .0
-}
-
-fn get(fmu: &mut Instance<FineStage>, name: &str) -> f64 {
-    let mut out = [f64::NAN];
-    let r = vr(fmu, name);
-    assert_eq!(fmu.get_real(&[r], &mut out), Status::Ok);
-    out[0]
-}
-
-fn set(fmu: &mut Instance<FineStage>, name: &str, x: f64) -> Status {
-    let r = vr(fmu, name);
-    fmu.set_real(&[r], &[x])
-}
-
-fn last_message(log: &SharedLog) -> String {
-    log.0
-        .lock()
-        .unwrap()
-        .last()
-        .map(|m| m.1.clone())
-        .unwrap_or_default()
-}
 
 #[test]
 fn every_spec_name_exists_and_the_plate_starts_under_the_base() {
-    let (mut fmu, _) = instance();
+    let mut fmu = Fmu::<FineStage>::new(None);
     for name in [
         "x_A", "y_A", "z_A", "phi_A", "theta_A", "psi_A", "f_1", "f_6", "x_B", "y_B", "z_B",
         "alpha_B", "beta_B", "zeta_B",
     ] {
-        vr(&fmu, name);
+        fmu.vr(name);
     }
     for i in 1..=6 {
-        vr(&fmu, &format!("leg_length_{i}"));
-        vr(&fmu, &format!("leg_velocity_{i}"));
+        fmu.vr(&format!("leg_length_{i}"));
+        fmu.vr(&format!("leg_velocity_{i}"));
     }
-    fmu.enter_initialization_mode();
-    assert_eq!(set(&mut fmu, "x_A", 1.5), Status::Ok);
-    assert_eq!(set(&mut fmu, "z_A", 2.0), Status::Ok);
-    assert_eq!(fmu.exit_initialization_mode(), Status::Ok);
+    fmu.inst.enter_initialization_mode();
+    assert_eq!(fmu.set("x_A", 1.5), Status::Ok);
+    assert_eq!(fmu.set("z_A", 2.0), Status::Ok);
+    assert_eq!(fmu.inst.exit_initialization_mode(), Status::Ok);
     // Nominal: h_A/2 + h_AB + h_B/2 = 0.94 m under the unit's centre of mass.
-    assert!((get(&mut fmu, "x_B") - 1.5).abs() < 1e-15);
-    assert!((get(&mut fmu, "z_B") - (2.0 - 0.94)).abs() < 1e-14);
-    assert!((get(&mut fmu, "leg_length_3") - 0.3423).abs() < 1e-4);
-    let flag = vr(&fmu, "stroke_exceeded");
+    assert!((fmu.get("x_B") - 1.5).abs() < 1e-15);
+    assert!((fmu.get("z_B") - (2.0 - 0.94)).abs() < 1e-14);
+    assert!((fmu.get("leg_length_3") - 0.3423).abs() < 1e-4);
+    let flag = fmu.vr("stroke_exceeded");
     let mut out = [true];
-    fmu.get_boolean(&[flag], &mut out);
+    fmu.inst.get_boolean(&[flag], &mut out);
     assert!(!out[0]);
 }
 
 #[test]
 fn nan_inputs_are_refused_with_the_variable_named() {
-    let (mut fmu, log) = instance();
-    fmu.enter_initialization_mode();
-    fmu.exit_initialization_mode();
-    assert_eq!(set(&mut fmu, "f_2", f64::NAN), Status::Error);
-    assert!(last_message(&log).contains("f_2"), "{}", last_message(&log));
-    assert_eq!(set(&mut fmu, "theta_A", f64::INFINITY), Status::Error);
-    assert!(last_message(&log).contains("theta_A"));
+    let mut fmu = Fmu::<FineStage>::new(None);
+    fmu.inst.enter_initialization_mode();
+    fmu.inst.exit_initialization_mode();
+    assert_eq!(fmu.set("f_2", f64::NAN), Status::Error);
+    assert!(fmu.log.last().contains("f_2"), "{}", fmu.log.last());
+    assert_eq!(fmu.set("theta_A", f64::INFINITY), Status::Error);
+    assert!(fmu.log.last().contains("theta_A"));
 }
 
 #[test]
@@ -95,11 +50,11 @@ fn invalid_geometry_and_masses_are_refused_at_initialization() {
         ("m_B", 0.0, "positive"),
         ("m_1", -1.0, "positive"),
     ] {
-        let (mut fmu, log) = instance();
-        fmu.enter_initialization_mode();
-        assert_eq!(set(&mut fmu, name, value), Status::Ok);
-        assert_eq!(fmu.exit_initialization_mode(), Status::Error, "{name}");
-        let message = last_message(&log);
+        let mut fmu = Fmu::<FineStage>::new(None);
+        fmu.inst.enter_initialization_mode();
+        assert_eq!(fmu.set(name, value), Status::Ok);
+        assert_eq!(fmu.inst.exit_initialization_mode(), Status::Error, "{name}");
+        let message = fmu.log.last();
         assert!(
             message.contains(name) && message.contains(rule),
             "{message}"
@@ -109,67 +64,67 @@ fn invalid_geometry_and_masses_are_refused_at_initialization() {
 
 #[test]
 fn an_unbalanced_push_raises_the_stroke_flag_with_a_warning() {
-    let (mut fmu, log) = instance();
-    fmu.enter_initialization_mode();
-    fmu.exit_initialization_mode();
+    let mut fmu = Fmu::<FineStage>::new(None);
+    fmu.inst.enter_initialization_mode();
+    fmu.inst.exit_initialization_mode();
     // 100 N on each leg pushes the plate down and out of range within a fraction of a second.
     for i in 1..=6 {
-        set(&mut fmu, &format!("f_{i}"), 100.0);
+        fmu.set(&format!("f_{i}"), 100.0);
     }
-    let flag = vr(&fmu, "stroke_exceeded");
+    let flag = fmu.vr("stroke_exceeded");
     let (mut t, mut warned, mut out) = (0.0, false, [false]);
     while t < 1.0 && !out[0] {
-        warned |= fmu.do_step(t, 0.005) == Status::Warning;
+        warned |= fmu.inst.do_step(t, 0.005) == Status::Warning;
         t += 0.005;
-        fmu.get_boolean(&[flag], &mut out);
+        fmu.inst.get_boolean(&[flag], &mut out);
     }
     assert!(out[0] && warned, "flag {} warned {warned} at {t}", out[0]);
-    assert!(last_message(&log).contains("stroke exceeded"));
+    assert!(fmu.log.last().contains("stroke exceeded"));
     // Below the nominal plate height under the default base (the unit's start height) by the
     // 0.1 m range.
     let nominal = printer_physics::cable::NOMINAL_HEIGHT - 0.75 - 0.18 - 0.01;
-    assert!(get(&mut fmu, "z_B") < nominal - 0.1 + 1e-3);
+    assert!(fmu.get("z_B") < nominal - 0.1 + 1e-3);
 }
 
 #[test]
 fn base_motion_is_seen_by_the_leg_rates_and_snapshots_restore_the_state() {
-    let (mut fmu, _) = instance();
-    fmu.enter_initialization_mode();
-    fmu.exit_initialization_mode();
-    fmu.do_step(0.0, 0.005);
-    let saved = fmu.snapshot().unwrap();
-    let z = get(&mut fmu, "z_B");
+    let mut fmu = Fmu::<FineStage>::new(None);
+    fmu.inst.enter_initialization_mode();
+    fmu.inst.exit_initialization_mode();
+    fmu.inst.do_step(0.0, 0.005);
+    let saved = fmu.inst.snapshot().unwrap();
+    let z = fmu.get("z_B");
     // The base rises 1 mm in one step: legs 1 and 2 see the rate of the backward difference.
-    set(&mut fmu, "z_A", 0.001);
-    fmu.do_step(0.005, 0.005);
-    let rate = get(&mut fmu, "leg_velocity_1");
+    fmu.set("z_A", 0.001);
+    fmu.inst.do_step(0.005, 0.005);
+    let rate = fmu.get("leg_velocity_1");
     assert!(rate.abs() > 0.01, "leg rate {rate}");
-    assert_eq!(fmu.restore(&saved), Status::Ok);
-    assert!((get(&mut fmu, "z_B") - z).abs() < 1e-15);
+    assert_eq!(fmu.inst.restore(&saved), Status::Ok);
+    assert!((fmu.get("z_B") - z).abs() < 1e-15);
     // The serialized form restores the same state.
-    fmu.do_step(0.005, 0.005);
-    let bytes = fmu.serialize(&saved).unwrap();
-    let back = fmu.deserialize(&bytes).unwrap();
-    assert_eq!(fmu.restore(&back), Status::Ok);
-    assert!((get(&mut fmu, "z_B") - z).abs() < 1e-15);
+    fmu.inst.do_step(0.005, 0.005);
+    let bytes = fmu.inst.serialize(&saved).unwrap();
+    let back = fmu.inst.deserialize(&bytes).unwrap();
+    assert_eq!(fmu.inst.restore(&back), Status::Ok);
+    assert!((fmu.get("z_B") - z).abs() < 1e-15);
 }
 
 #[test]
 fn a_simulation_with_every_default_rests() {
     // The leg forces start at the inverse-statics forces of the nominal pose under the default
     // base, so the plate stays where it starts instead of falling through its stroke.
-    let (mut fmu, _) = instance();
-    let start = match fmu.start_of(vr(&fmu, "f_1")) {
+    let mut fmu = Fmu::<FineStage>::new(None);
+    let start = match fmu.inst.start_of(fmu.vr("f_1")) {
         Some(Start::Real(Some(f))) => *f,
         other => panic!("f_1 start {other:?}"),
     };
-    fmu.enter_initialization_mode();
-    assert_eq!(fmu.exit_initialization_mode(), Status::Ok);
+    fmu.inst.enter_initialization_mode();
+    assert_eq!(fmu.inst.exit_initialization_mode(), Status::Ok);
     let names = ["x_B", "y_B", "z_B", "alpha_B", "beta_B", "zeta_B"];
-    let before = names.map(|n| get(&mut fmu, n));
+    let before = names.map(|n| fmu.get(n));
     // The six legs share the load of the plate and their own weight equally by symmetry.
     for i in 1..=6 {
-        let f = get(&mut fmu, &format!("f_{i}"));
+        let f = fmu.get(&format!("f_{i}"));
         assert!(
             (f - start).abs() < 1e-12 * start.abs(),
             "f_{i} = {f}, f_1 starts at {start}"
@@ -177,13 +132,13 @@ fn a_simulation_with_every_default_rests() {
     }
     let mut t = 0.0;
     for _ in 0..1000 {
-        assert_eq!(fmu.do_step(t, 0.005), Status::Ok);
+        assert_eq!(fmu.inst.do_step(t, 0.005), Status::Ok);
         t += 0.005;
     }
     let drift = names
         .iter()
         .zip(before)
-        .map(|(n, x)| (get(&mut fmu, n) - x).abs())
+        .map(|(n, x)| (fmu.get(n) - x).abs())
         .fold(0.0, f64::max);
     println!("default leg force {start:.4} N; drift over 5 s {drift:.1e}");
     // The plate hangs under the base: the legs hold it in tension.

@@ -1,12 +1,10 @@
 //! What the controller's integration tests share: the controller driven through the FMI
-//! layer's [`Instance`] by variable name, a log sink the test can read, and the coarse plant
-//! (crate `fmu-coarse`, through its Rust API) wired to it as the orchestrator wires the FMUs.
+//! layer by variable name (crate `fmi-test`), and the coarse plant (crate `fmu-coarse`,
+//! through its Rust API) wired to it as the orchestrator wires the FMUs.
 #![allow(dead_code)] // each test binary uses its own part of this module
 
-use std::path::PathBuf;
-use std::sync::{Arc, Mutex};
-
-use fmi_export::{Instance, LogLevel, LogSink, Model, Status};
+use fmi_export::Status;
+pub use fmi_test::Fmu;
 use fmu_coarse::dynamics::{State, DRUM, VEL};
 use fmu_coarse::integrate::advance;
 use fmu_coarse::params::Params;
@@ -17,96 +15,11 @@ use printer_physics::rotation::q_a;
 /// Communication step [s] (SPEC 4).
 pub const STEP: f64 = 0.005;
 
-/// A log sink whose messages the test keeps a handle to.
-#[derive(Clone, Default)]
-pub struct Log(pub Arc<Mutex<Vec<(LogLevel, String)>>>);
-
-impl LogSink for Log {
-    fn log(&mut self, level: LogLevel, _category: &str, message: &str) {
-        if let Ok(mut m) = self.0.lock() {
-            m.push((level, message.to_owned()));
-        }
-    }
-}
-
-impl Log {
-    /// Every message so far, one per line.
-    pub fn text(&self) -> String {
-        let m = self.0.lock().map(|m| m.clone()).unwrap_or_default();
-        m.iter().map(|(l, s)| format!("{l:?}: {s}\n")).collect()
-    }
-}
-
-/// An FMU instance of model `M` addressed by variable names.
-pub struct Fmu<M: Model> {
-    /// The instance.
-    pub inst: Instance<M>,
-    /// Its log.
-    pub log: Log,
-}
-
-impl<M: Model> Fmu<M> {
-    /// A fresh instance with an optional resources folder.
-    pub fn new(resources: Option<PathBuf>) -> Self {
-        let log = Log::default();
-        let inst = Instance::<M>::new("test", resources, Box::new(log.clone()), true)
-            .expect("valid variable table");
-        Fmu { inst, log }
-    }
-
-    /// Value reference of `name`.
-    pub fn vr(&self, name: &str) -> u32 {
-        let vars = self.inst.table().variables();
-        vars.iter()
-            .position(|v| v.name == name)
-            .unwrap_or_else(|| panic!("no variable {name}")) as u32
-    }
-
-    /// Sets Reals by name.
-    pub fn set(&mut self, pairs: &[(&str, f64)]) -> Status {
-        let vrs: Vec<u32> = pairs.iter().map(|(n, _)| self.vr(n)).collect();
-        let vals: Vec<f64> = pairs.iter().map(|(_, x)| *x).collect();
-        self.inst.set_real(&vrs, &vals)
-    }
-
-    /// Reads one Real by name.
-    pub fn get(&mut self, name: &str) -> f64 {
-        let mut out = [f64::NAN];
-        let vr = self.vr(name);
-        assert_eq!(
-            self.inst.get_real(&[vr], &mut out),
-            Status::Ok,
-            "{}",
-            self.log.text()
-        );
-        out[0]
-    }
-
-    /// Sets a String parameter by name.
-    pub fn set_string(&mut self, name: &str, value: &str) -> Status {
-        let vr = self.vr(name);
-        self.inst.set_string(&[vr], &[value])
-    }
-
-    /// Sets a Boolean parameter by name.
-    pub fn set_bool(&mut self, name: &str, value: bool) -> Status {
-        let vr = self.vr(name);
-        self.inst.set_boolean(&[vr], &[i64::from(value)])
-    }
-
-    /// Enters and leaves initialization mode; the status of the exit.
-    pub fn initialize(&mut self) -> Status {
-        assert_eq!(self.inst.setup_experiment(0.0), Status::Ok);
-        assert_eq!(self.inst.enter_initialization_mode(), Status::Ok);
-        self.inst.exit_initialization_mode()
-    }
-}
-
 /// The controller, configured: `trajectory`, `speed` and the switches `(name, on)`.
 pub fn controller(track: &str, speed: f64, switches: &[(&str, bool)]) -> Fmu<Controller> {
     let mut c = Fmu::<Controller>::new(None);
     assert_eq!(c.set_string("trajectory", track), Status::Ok);
-    assert_eq!(c.set(&[("speed", speed)]), Status::Ok);
+    assert_eq!(c.set_reals(&[("speed", speed)]), Status::Ok);
     for (name, on) in switches {
         assert_eq!(c.set_bool(name, *on), Status::Ok);
     }
@@ -305,7 +218,7 @@ pub fn nozzle_loop_in(
     let base = |coarse: &Coarse| -> Vec<(&'static str, f64)> {
         BASE.iter().copied().zip(coarse.x.iter().copied()).collect()
     };
-    assert_eq!(fine.set(&base(&coarse)), Status::Ok);
+    assert_eq!(fine.set_reals(&base(&coarse)), Status::Ok);
     assert!(fine.initialize() <= Status::Warning, "{}", fine.log.text());
     let mut run = NozzleRun {
         e_a: 0.0,
@@ -317,9 +230,9 @@ pub fn nozzle_loop_in(
     let feed = |c: &mut Fmu<Controller>, coarse: &Coarse, fine: &mut Fmu<FineStage>| {
         let measured = coarse.outputs();
         let pairs: Vec<(&str, f64)> = measured.iter().map(|(n, v)| (n.as_str(), *v)).collect();
-        assert_eq!(c.set(&pairs), Status::Ok);
+        assert_eq!(c.set_reals(&pairs), Status::Ok);
         let plate: Vec<(&str, f64)> = PLATE.iter().map(|n| (*n, fine.get(n))).collect();
-        assert_eq!(c.set(&plate), Status::Ok);
+        assert_eq!(c.set_reals(&plate), Status::Ok);
     };
     // The controller's commands, and the errors of the same evaluation.
     let mut read = |c: &mut Fmu<Controller>, t: f64| {
@@ -351,8 +264,8 @@ pub fn nozzle_loop_in(
         } else {
             coarse.advance(commands.0, t, STEP);
         }
-        assert_eq!(fine.set(&base(&coarse)), Status::Ok);
-        assert_eq!(fine.set(&commands.1), Status::Ok);
+        assert_eq!(fine.set_reals(&base(&coarse)), Status::Ok);
+        assert_eq!(fine.set_reals(&commands.1), Status::Ok);
         assert!(
             fine.inst.do_step(t, STEP) <= Status::Warning,
             "{}",
