@@ -3,7 +3,7 @@
 //! Validation happens once, at initialization, so that a step never meets a plate wider than
 //! its base or a massless body (whose mass matrix would be singular).
 
-use printer_physics::nominal::{FineDesign, FINE};
+use printer_physics::nominal::{FineDesign, Leg, Plate, FINE};
 use printer_physics::platform::Geometry;
 use printer_physics::platform_dynamics::Plant;
 use printer_physics::platform_energy::Masses;
@@ -45,13 +45,13 @@ impl Default for Params {
     fn default() -> Self {
         Params {
             geometry: FINE.geometry,
-            m_b: FINE.m_b,
-            i_b: FINE.i_b,
-            m_1: FINE.m_1,
-            m_2: FINE.m_2,
-            l_1: FINE.l_1,
-            l_2: FINE.l_2,
-            f_p: FINE.f_p,
+            m_b: FINE.plate.m_b,
+            i_b: FINE.plate.i_b,
+            m_1: FINE.leg.m_1,
+            m_2: FINE.leg.m_2,
+            l_1: FINE.leg.l_1,
+            l_2: FINE.leg.l_2,
+            f_p: FINE.leg.f_p,
             g: FINE.g,
             leg_length_min: 0.2,
             leg_length_max: 0.6,
@@ -93,13 +93,17 @@ impl Params {
     pub fn design(&self) -> FineDesign {
         FineDesign {
             geometry: self.geometry,
-            m_b: self.m_b,
-            i_b: self.i_b,
-            m_1: self.m_1,
-            m_2: self.m_2,
-            l_1: self.l_1,
-            l_2: self.l_2,
-            f_p: self.f_p,
+            plate: Plate {
+                m_b: self.m_b,
+                i_b: self.i_b,
+            },
+            leg: Leg {
+                m_1: self.m_1,
+                m_2: self.m_2,
+                l_1: self.l_1,
+                l_2: self.l_2,
+                f_p: self.f_p,
+            },
             g: self.g,
         }
     }

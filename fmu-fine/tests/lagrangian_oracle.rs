@@ -6,10 +6,13 @@
 //! the same M and b on random states, so the point-mass form loses nothing of the SPEC 3
 //! energies.
 
+mod common;
+
+use common::{random_poses, Stream};
 use fmu_fine::params::Params;
 use nalgebra::{Const, Matrix3, Matrix6, RealField, Vector3, Vector6};
 use num_dual::{Dual64, DualNum, DualSVec64};
-use printer_physics::platform::{base_points, generalized_force_map, nominal_plate_pose, BasePose};
+use printer_physics::platform::generalized_force_map;
 use printer_physics::platform_dynamics::{holding_forces, terms, Plant};
 use printer_physics::platform_energy::Masses;
 use printer_physics::rotation::{rot_x, rot_y, rot_z};
@@ -130,18 +133,6 @@ fn oracle_terms(
     (mass, mass_rate * qd - dl_dq)
 }
 
-/// xorshift64*: a reproducible stream in [-1, 1) without a dependency.
-struct Stream(u64);
-impl Stream {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let bits = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11;
-        bits as f64 / (1u64 << 52) as f64 - 1.0
-    }
-}
-
 #[test]
 fn rotation_axes_give_the_dual_number_derivatives_of_q_b() {
     let q = Vector6::new(0.0, 0.0, 0.0, 0.3, -0.4, 1.1);
@@ -162,7 +153,6 @@ fn point_jacobians_give_the_equations_of_the_energy_derivation() {
     let params = Params::default();
     let geometry = params.geometry;
     let mut r = Stream(0x2545_f491_4f6c_dd1d);
-    let deg = 10f64.to_radians();
     let (mut worst_mass, mut worst_bias, mut worst_hold) = (0.0f64, 0.0f64, 0.0f64);
     for n in 0..100 {
         // Anisotropic plates (inertias 0.5..1.5 kg m^2); every fourth state has massless legs,
@@ -179,22 +169,7 @@ fn point_jacobians_give_the_equations_of_the_energy_derivation() {
             masses,
             ..params.plant()
         };
-        let base = BasePose {
-            position: Vector3::new(4.5 * r.next(), 3.0 * r.next(), 0.1 * r.next()),
-            phi: 0.05 * r.next(),
-            theta: 0.05 * r.next(),
-            psi: 0.3 * r.next(),
-        };
-        let a = base_points(&geometry, &base);
-        let q = nominal_plate_pose(&geometry, &base)
-            + Vector6::new(
-                0.1 * r.next(),
-                0.1 * r.next(),
-                0.1 * r.next(),
-                deg * r.next(),
-                deg * r.next(),
-                deg * r.next(),
-            );
+        let (_, a, q) = random_poses(&mut r, &geometry);
         let qd = Vector6::from_fn(|k, _| if k < 3 { 0.5 } else { 3.0 } * r.next());
         let ours = terms(&plant, &a, &q, &qd);
         let (mass, bias) = oracle_terms(&masses, &a, &plant.b0, &q, &qd);

@@ -1,26 +1,17 @@
 //! The mass matrix from automatic differentiation: symmetric positive definite over the
 //! workspace, and the quadratic form of the kinetic energy it came from.
 
+mod common;
+
+use common::{random_poses, Stream};
 use fmu_fine::params::Params;
 use nalgebra::{Const, SVector, Vector6};
 use num_dual::{Derivative, HyperDualSVec64};
-use printer_physics::platform::{base_points, nominal_plate_pose, BasePose};
+
 use printer_physics::platform_dynamics::terms;
 use printer_physics::platform_energy::kinetic;
 
 type Hessian = HyperDualSVec64<6, 6>;
-
-/// xorshift64*: a reproducible stream in [-1, 1) without a dependency.
-struct Stream(u64);
-impl Stream {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let bits = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11;
-        bits as f64 / (1u64 << 52) as f64 - 1.0
-    }
-}
 
 #[test]
 fn mass_matrix_is_symmetric_positive_definite_over_the_workspace() {
@@ -32,24 +23,8 @@ fn mass_matrix_is_symmetric_positive_definite_over_the_workspace() {
     let (mut worst_asymmetry, mut worst_hessian) = (0.0f64, 0.0f64);
     let (mut smallest_eigen, mut worst_form) = (f64::INFINITY, 0.0f64);
     for _ in 0..200 {
-        // Random base pose (a few degrees of tilt, anywhere on the site) and a random plate
-        // pose within +-0.1 m / +-10 degrees of nominal, random rates.
-        let base = BasePose {
-            position: nalgebra::Vector3::new(4.5 * r.next(), 3.0 * r.next(), 0.1 * r.next()),
-            phi: 0.05 * r.next(),
-            theta: 0.05 * r.next(),
-            psi: 0.3 * r.next(),
-        };
-        let a = base_points(&geometry, &base);
-        let q = nominal_plate_pose(&geometry, &base)
-            + Vector6::new(
-                0.1 * r.next(),
-                0.1 * r.next(),
-                0.1 * r.next(),
-                deg * r.next(),
-                deg * r.next(),
-                deg * r.next(),
-            );
+        // Random base and plate poses, random rates.
+        let (_, a, q) = random_poses(&mut r, &geometry);
         let qd = Vector6::from_fn(|_, _| r.next());
         let m = terms(&plant, &a, &q, &qd).mass;
         // Independently: the Hessian of T in q' by hyper-dual numbers.

@@ -32,25 +32,46 @@ pub const PLATFORM: Geometry = Geometry {
     h_ab: 0.18,
 };
 
-/// The coarse stage as designed (SPEC 2.1). Units: kg, m, Pa, N m, N, m/s^2.
+/// The cable material of Table 4-1 (Dyneema). Units: kg/m^3, m, Pa.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CableMaterial {
+    /// Density rho_c, 1000 kg/m^3.
+    pub rho_c: f64,
+    /// Radius r_c, 0.01 m.
+    pub r_c: f64,
+    /// Young's modulus E_c, 60 GPa, the already-halved modulus of Table 4-1.
+    pub e_c: f64,
+}
+
+impl CableMaterial {
+    /// Axial stiffness and weight per length of a cable of this material under gravity `g`.
+    pub fn properties(&self, g: f64) -> CableProperties {
+        CableProperties::from_material(self.rho_c, self.r_c, self.e_c, g)
+    }
+}
+
+/// A motor drum of Table 4-2. Units: m, kg m^2, N m s/rad.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Drum {
+    /// Radius r_m, 0.1 m: Table 4-2 prints 0.01, which agrees with neither I_m nor the
+    /// tensions the thesis reports (SPEC 2.1 erratum).
+    pub r_m: f64,
+    /// Inertia I_m, 1 kg m^2.
+    pub i_m: f64,
+    /// Friction f_m, 50 N m s/rad.
+    pub f_m: f64,
+}
+
+/// The coarse stage as designed (SPEC 2.1). Units: kg, m, N m, N, m/s^2.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CoarseDesign {
     /// Mass of the printing unit m_A, 250 kg (Table 4-3); its radius and height are
     /// [`PLATFORM`]'s r_A and h_A.
     pub m_a: f64,
-    /// Cable density rho_c, 1000 kg/m^3 (Table 4-1).
-    pub rho_c: f64,
-    /// Cable radius r_c, 0.01 m (Table 4-1).
-    pub r_c: f64,
-    /// Cable Young's modulus E_c, 60 GPa, the already-halved modulus of Table 4-1.
-    pub e_c: f64,
-    /// Drum radius r_m, 0.1 m: Table 4-2 prints 0.01, which agrees with neither I_m nor the
-    /// tensions the thesis reports (SPEC 2.1 erratum).
-    pub r_m: f64,
-    /// Drum inertia I_m, 1 kg m^2 (Table 4-2).
-    pub i_m: f64,
-    /// Drum friction f_m, 50 N m s/rad (Table 4-2).
-    pub f_m: f64,
+    /// The four horizontal cables' material.
+    pub cable: CableMaterial,
+    /// Each of the four drums.
+    pub drum: Drum,
     /// Split-point offset c = 0.8 m + r_A, body frame, horizontal, towards each cable's anchor.
     pub c_split: f64,
     /// Split attachment height offset d = 0.3 h_A (the split parts are rigid, SPEC 2.2).
@@ -73,12 +94,16 @@ pub struct CoarseDesign {
 /// The coarse stage's nominal values.
 pub const COARSE: CoarseDesign = CoarseDesign {
     m_a: 250.0,
-    rho_c: 1000.0,
-    r_c: 0.01,
-    e_c: 60e9,
-    r_m: 0.1,
-    i_m: 1.0,
-    f_m: 50.0,
+    cable: CableMaterial {
+        rho_c: 1000.0,
+        r_c: 0.01,
+        e_c: 60e9,
+    },
+    drum: Drum {
+        r_m: 0.1,
+        i_m: 1.0,
+        f_m: 50.0,
+    },
     c_split: 1.2,
     d_split: 0.45,
     anchors: NOMINAL_ANCHORS,
@@ -91,8 +116,8 @@ pub const COARSE: CoarseDesign = CoarseDesign {
 
 impl CoarseDesign {
     /// The horizontal cables' axial stiffness and weight per length.
-    pub fn cable(&self) -> CableProperties {
-        CableProperties::from_material(self.rho_c, self.r_c, self.e_c, self.g)
+    pub fn cable_properties(&self) -> CableProperties {
+        self.cable.properties(self.g)
     }
 
     /// Body-fixed split-point offsets c_0i (3-25), towards the anchors.
@@ -106,27 +131,42 @@ impl CoarseDesign {
     }
 }
 
-/// The fine stage's mechanics as designed (SPEC 3; Tables 4-4 and 4-6): the fine plant's
-/// defaults, the controller's model of the platform, and the shape in which the fine plant
-/// hands its own parameters to the equations of motion. Units: m, kg, kg m^2, N s/m, m/s^2.
+/// Plate B of Table 4-6, which carries the nozzle. Units: kg, kg m^2.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Plate {
+    /// Mass m_B, 4 kg.
+    pub m_b: f64,
+    /// Principal inertias about X_B, Y_B, Z_B, 1 kg m^2 each.
+    pub i_b: [f64; 3],
+}
+
+/// One of the platform's six legs, Table 4-4: a fixed part on the base and a moving part on
+/// the plate. Units: kg, m, N s/m.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Leg {
+    /// Mass of the fixed part m_1, 0.7 kg.
+    pub m_1: f64,
+    /// Mass of the moving part m_2, 0.3 kg.
+    pub m_2: f64,
+    /// Length of the fixed part l_1, 0.3 m; its mass sits at l_1/2 from A_i.
+    pub l_1: f64,
+    /// Length of the moving part l_2, 0.3 m; its mass sits at l_2/2 from B_i.
+    pub l_2: f64,
+    /// Damping f_p on the leg's length rate, 50 N s/m.
+    pub f_p: f64,
+}
+
+/// The fine stage's mechanics as designed (SPEC 3): the fine plant's defaults, the
+/// controller's model of the platform, and the shape in which the fine plant hands its own
+/// parameters to the equations of motion.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct FineDesign {
     /// The platform's dimensions.
     pub geometry: Geometry,
-    /// Plate mass m_B, 4 kg (Table 4-6).
-    pub m_b: f64,
-    /// Plate principal inertias about X_B, Y_B, Z_B, 1 kg m^2 each (Table 4-6).
-    pub i_b: [f64; 3],
-    /// Mass of a leg's fixed part m_1, 0.7 kg (Table 4-4).
-    pub m_1: f64,
-    /// Mass of a leg's moving part m_2, 0.3 kg (Table 4-4).
-    pub m_2: f64,
-    /// Length of a leg's fixed part l_1, 0.3 m; its mass sits at l_1/2 from A_i.
-    pub l_1: f64,
-    /// Length of a leg's moving part l_2, 0.3 m; its mass sits at l_2/2 from B_i.
-    pub l_2: f64,
-    /// Leg damping f_p on the leg's length rate, 50 N s/m.
-    pub f_p: f64,
+    /// The plate.
+    pub plate: Plate,
+    /// Each of the six legs.
+    pub leg: Leg,
     /// Gravity.
     pub g: f64,
 }
@@ -134,26 +174,31 @@ pub struct FineDesign {
 /// The fine stage's nominal values.
 pub const FINE: FineDesign = FineDesign {
     geometry: PLATFORM,
-    m_b: 4.0,
-    i_b: [1.0; 3],
-    m_1: 0.7,
-    m_2: 0.3,
-    l_1: 0.3,
-    l_2: 0.3,
-    f_p: 50.0,
+    plate: Plate {
+        m_b: 4.0,
+        i_b: [1.0; 3],
+    },
+    leg: Leg {
+        m_1: 0.7,
+        m_2: 0.3,
+        l_1: 0.3,
+        l_2: 0.3,
+        f_p: 50.0,
+    },
     g: GRAVITY,
 };
 
 impl FineDesign {
     /// The inertial data of the energies: each leg's masses at the middle of its part.
     pub fn masses(&self) -> Masses {
+        let (plate, leg) = (&self.plate, &self.leg);
         Masses {
-            m_b: self.m_b,
-            i_b: Vector3::from(self.i_b),
-            m_1: self.m_1,
-            m_2: self.m_2,
-            c_1: 0.5 * self.l_1,
-            c_2: 0.5 * self.l_2,
+            m_b: plate.m_b,
+            i_b: Vector3::from(plate.i_b),
+            m_1: leg.m_1,
+            m_2: leg.m_2,
+            c_1: 0.5 * leg.l_1,
+            c_2: 0.5 * leg.l_2,
             g: self.g,
         }
     }
@@ -163,13 +208,13 @@ impl FineDesign {
         Plant {
             masses: self.masses(),
             b0: self.geometry.plate_points_local(),
-            f_p: self.f_p,
+            f_p: self.leg.f_p,
         }
     }
 
     /// The mass that moves with the plate: the plate and the legs' moving parts, m_B + 6 m_2.
     pub fn carried_mass(&self) -> f64 {
-        self.m_b + 6.0 * self.m_2
+        self.plate.m_b + 6.0 * self.leg.m_2
     }
 }
 
@@ -180,7 +225,7 @@ mod tests {
     #[test]
     fn the_coarse_design_has_spec_2_1s_derived_values() {
         // EA = 1.885e7 N and rho_u = 0.314 kg/m (SPEC 2.1).
-        let cable = COARSE.cable();
+        let cable = COARSE.cable_properties();
         assert!((cable.ea - 1.885e7).abs() < 1e4, "{}", cable.ea);
         assert!((cable.w / GRAVITY - 0.314).abs() < 1e-3, "{}", cable.w);
         // c = 0.8 + r_A, d = 0.3 h_A.
