@@ -9,8 +9,8 @@
 //! tension at least tau_pre / r_m), which balances F_x and F_y exactly; the drum angles follow
 //! from the inverse catenary. A Newton iteration on (crane length, phi, theta, psi) then balances
 //! F_z, M_x, M_y and M_z. With the nominal anchors the four cable lines meet in one point, so the
-//! balanced forces already balance M_z and psi stays 0 (to 1e-7 rad, from the crane's pull on a
-//! tilted unit); misaligned anchors turn the unit a little, as they would the real one. The drum
+//! balanced forces already balance M_z and psi stays 0 (but for the little the crane's pull on
+//! a tilted unit adds); misaligned anchors turn the unit a little, as they would the real one. The drum
 //! torques of the equilibrium are r_m t_i, so constant torques keep it.
 
 use nalgebra::{Matrix4, Vector2, Vector3, Vector4};

@@ -50,7 +50,7 @@ fn stored_energy_changes_by_the_work_of_the_non_potential_terms() {
     };
     let mut y = Augmented::from_fn(|i, _| if i < N { s.start[i] } else { 0.0 });
     let e0 = energy(plant, &s.start);
-    // RK4's own energy error falls as dt^5 here: 1e-6 of the scale at 0.25 ms, 1e-8 at 0.1 ms.
+    // RK4's own energy error falls as dt^5 here: at 0.1 ms it is far below the tolerance.
     let dt = 1e-4;
     for k in 0..100_000 {
         let Ok(next) = rk4(&mut f, k as f64 * dt, &y, dt);

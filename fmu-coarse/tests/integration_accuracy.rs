@@ -1,4 +1,4 @@
-//! Integration inside the step (issue 3): the position after 10 s of a representative torque
+//! Integration inside the step: the position after 10 s of a representative torque
 //! profile differs by less than 1e-6 m from a reference run with a 100x smaller step.
 
 mod common;

@@ -16,7 +16,7 @@ fn origin(params: &Params) -> LinearModel {
 }
 
 #[test]
-fn dimensions_are_those_of_the_issue() {
+fn dimensions_are_those_of_spec_2_6() {
     let lm = origin(&Params::default());
     assert_eq!((lm.a.nrows(), lm.a.ncols()), (20, 20));
     assert_eq!((lm.b.nrows(), lm.b.ncols()), (20, 4));

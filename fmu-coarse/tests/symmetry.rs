@@ -1,4 +1,4 @@
-//! Mirrored start poses give mirrored trajectories (issue 3): the site and the anchors are
+//! Mirrored start poses give mirrored trajectories: the site and the anchors are
 //! symmetric about both axes, so mirroring x (anchors 1<->4, 2<->3) maps
 //! (x, y, z, phi, theta, psi) to (-x, y, z, phi, -theta, -psi), and mirroring y (anchors 1<->2,
 //! 3<->4) maps it to (x, -y, z, -phi, theta, -psi): Qz(-psi) Qx(phi) Qy(-theta) = M Q_A M for

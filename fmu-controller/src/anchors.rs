@@ -4,8 +4,8 @@
 //! The thesis's controller keeps the nominal anchors. Its feed-forward's stiffness term (5-76)
 //! then spans each catenary from the wrong anchor: a 0.5 m offset along a 7 m cable of
 //! stiffness EA / l = 2.7e6 N/m reads as 1.3 MN of missing tension, and the drums are turned
-//! until the cables "hold" a reference they do not hold (measured: 0.73 m coarse error on the
-//! worst of the thesis campaign's ten set-ups, 46 mm with the stiffness term off).
+//! until the cables "hold" a reference they do not hold (on the worst of the thesis campaign's
+//! ten set-ups the coarse error reaches decimetres, far more than with the stiffness term off).
 //!
 //! Every cable measures its own anchor, though. The drums' load cells (the coarse plant's
 //! `tension_i` outputs, t_m of (3-6)) and the drum angles give, through the catenary (3-13),
@@ -27,26 +27,24 @@
 //! Why load cells and not the drum torques: (5-73) gives t_m from the held torque as well, but
 //! which torque was held over the interval that ends with a reading depends on the master's
 //! evaluation order (the controller sees the same calls in the same sequence either way), and
-//! one step's change of torque read as a change of tension moved the estimate by 3.5 mm along
-//! a cable and the coarse error on the circle from 0.04 to 0.3 mm: the stiffness term reads
-//! 0.1 mm of span as 270 N. Without connected load cells (tension 0) nothing is identified and
-//! the controller runs on the nominal anchors.
+//! one step's change of torque read as a change of tension moves the estimate by millimetres
+//! along a cable, which the stiffness term, reading a tenth of a millimetre of span as
+//! hundreds of newtons, turns into several times the coarse error. Without connected load
+//! cells (tension 0) nothing is identified and the controller runs on the nominal anchors.
 //!
 //! What it does not model:
 //! - a deflecting support (SPEC 2.5): the anchors then move with the tension, some 35 mm per
 //!   20 kN along the cable at k_b = 5.8e5 N/m, and the estimate of a fixed anchor strays
-//!   across the cables (measured on the square at 0.5 m/s with the thesis campaign's set-up 6:
-//!   up to 0.19 m from the rigid anchor, against 1.4 mm on a rigid support; the nozzle stays
-//!   within 0.53 mm either way, the coarse error grows from 5.3 to 20 mm);
+//!   across the cables by decimetres (the thesis campaign's set-up 6); the nozzle stays as
+//!   close to its track either way, the coarse error grows;
 //! - the yaw the misalignment brings: the pre-tension balances the forces only (thesis
 //!   4-3 - 4-9, the moment row is implied only while the cable lines meet in one point, as they
 //!   do for the nominal anchors), so under 100 kN near the site's edge the misaligned unit turns
-//!   by up to 0.037 rad. No pre-tension can avoid that turn: for that set-up the tensions free
-//!   of net force and yaw moment at a level unit (the null space of the planar rows (4-5))
-//!   have mixed signs at (0, 0), (0, 3), (-3, 3), (3, -3) and (2, 1), so no taut set of cables
+//!   by some hundredths of a radian. No pre-tension can avoid that turn: for that set-up the
+//!   tensions free of net force and yaw moment at a level unit (the null space of the planar
+//!   rows (4-5)) have mixed signs at (0, 0), (0, 3), (-3, 3), (3, -3) and (2, 1), so no taut set of cables
 //!   holds it level. The feed-forward spans its cables at the unit's slow yaw instead
-//!   ([`crate::feedforward`]: 20 mm of coarse error spanned level, 5.3 mm at the slow yaw,
-//!   the anchors known exactly).
+//!   ([`crate::feedforward`]).
 
 use nalgebra::{Matrix2, Vector2, Vector3};
 use printer_physics::cable::split_point;
@@ -63,9 +61,9 @@ pub const PRIOR_SD: f64 = 0.5;
 const MEASUREMENT_SD: f64 = 2e-3;
 /// Random-walk standard deviation of an offset per update \[m\]. The anchors do not move, but
 /// each update linearizes the range at the estimate of its instant: without it the covariance
-/// collapses along each cable before the first, worst linearizations are corrected (measured:
-/// 1 mm left of a 0.3 m offset after 40 poses around the site), with it the filter keeps a
-/// gain of about 1e-5 / 2e-3 per update, a time constant near 1 s at 200 Hz.
+/// collapses along each cable before the first, worst linearizations are corrected (a
+/// millimetre of a decimetre offset is then never found), with it the filter keeps a gain of
+/// about 1e-5 / 2e-3 per update, a time constant near 1 s at 200 Hz.
 const WALK_SD: f64 = 1e-5;
 
 /// The estimated horizontal anchor offsets and their covariances.
@@ -231,8 +229,8 @@ mod tests {
         let early = miss(&e);
         round(&mut e, &n, &truth, [2000, 10200]);
         eprintln!("{early} {}", miss(&e));
-        // Measured: 2.5 mm after 2 s, 0.26 mm after 10 s (the component across each cable is
-        // seen only through the cable's +-20 degree turn on this ellipse).
+        // The component across each cable is seen only through the cable's +-20 degree turn on
+        // this ellipse, so it takes the laps.
         assert!(early < 5e-3, "after 10 s: {early}");
         assert!(miss(&e) < 5e-4, "after two laps: {}", miss(&e));
     }

@@ -32,9 +32,9 @@
 //! Through the stiffness term the drum angles feed back with the cables' own stiffness,
 //! r_m^2 EA / l per drum: 2.7e4 N m/rad for a 7 m cable, 1.2e5 N m/rad for the 1.6 m cable
 //! near a corner of the site. Sampled every 5 ms and held, that loop is unstable when the term
-//! is evaluated at the angles of the sampling instant with unit gain, as (5-76) reads
-//! (measured in the closed-loop test: the error grows from 0.05 mm to centimetres in 20 s on
-//! the circle; one drum's discrete pole radius is 1.02). Two measures:
+//! is evaluated at the angles of the sampling instant with unit gain, as (5-76) reads (one
+//! drum's discrete pole leaves the unit circle; the closed-loop test `closed_loop` shows the
+//! error growing on the circle). Two measures:
 //! - the torque is held over the whole step, so the term is evaluated where the drums will be
 //!   during it: at the angles predicted a lookahead T ahead with the measured drum rates,
 //!   phi + T omega_m, and at the reference of t + T (parameter `ff_lookahead`, default one
@@ -42,25 +42,25 @@
 //! - it is scaled by a gain g (parameter `ff_stiffness_gain`, default [`FF_STIFFNESS_GAIN`]).
 //!   Any g > 0 keeps the steady state exact (the term vanishes there) and only sets how hard
 //!   the drums are pulled back. With g = 1 the shortest cables near the site's corners make
-//!   the drum loop unstable again (full story at 0.5 m/s: 9 mm, commands at their 0 N m
-//!   limit); for one drum with T = 5 ms the pole radius stays below 0.83 over the site's
-//!   stiffness range for g = 0.25. Measured maximum coarse errors (PI + feed-forward, no wind,
-//!   all four tracks at 0.1 and 0.5 m/s): 0.11-0.91 mm with g = 0.25 except the full story at
-//!   0.5 m/s (1.8 mm); 0.26-2.0 mm with g = 0 (reference angles, a pure feed-forward).
+//!   the drum loop unstable again (the full story at 0.5 m/s drives the commands to their
+//!   0 N m limit); with the default the discrete pole of one drum with T = 5 ms stays well
+//!   inside the unit circle over the site's stiffness range, and the coarse errors of all
+//!   four tracks are smaller than with g = 0 (the reference angles, a pure feed-forward).
 //!
 //! # The pose it spans at: the unit's slow yaw
 //!
 //! The reference is level, but a unit on misaligned anchors is not: no taut set of cables
 //! holds it level there ([`crate::anchors`]), and under 100 kN near the site's edge it turns
-//! by up to 0.037 rad, which moves the split points 1.2 m x 0.037 = 44 mm. Spanned at a level
-//! unit the stiffness term then holds the drums where a level unit would be held (measured on
-//! the square at 0.5 m/s, the thesis campaign's set-up 6, the anchors known exactly: 20 mm of
-//! coarse error). So the term spans the cables at the measured yaw, low-pass filtered with
-//! time constant `ff_yaw_filter` (default [`FF_YAW_FILTER`]): the unit's yaw follows the
-//! tensions, the tensions follow the term, and through the unfiltered attitude that loop is
-//! fast (measured on that run: 258 mm spanned at the measured attitude unfiltered, 156 mm with
-//! a 0.1 s filter, 3.8 mm with 0.3 s, 5.3 mm with 1 s, 10.7 mm with 3 s; 0 spans at a level
-//! unit, as (5-76)). The default stays a factor of ten away from the filter that fails.
+//! by some hundredths of a radian, which moves the split points, 1.2 m from its centre, by
+//! centimetres. Spanned at a level unit the stiffness term then holds the drums where a level
+//! unit would be held, centimetres off (the thesis campaign's square at 0.5 m/s on misaligned
+//! anchors shows it, even with the anchors known exactly). So the term spans the cables at
+//! the measured yaw, low-pass filtered with time constant `ff_yaw_filter` (default
+//! [`FF_YAW_FILTER`]): the unit's yaw follows the tensions, the tensions follow the term, and
+//! through the unfiltered attitude that loop is fast enough to go unstable at the 5 ms step;
+//! a filter of a tenth of a second still fails, and a slower one trades that for lag
+//! (spanning at a level unit, as (5-76), is the limit of an infinitely slow filter). The
+//! default stays a factor of ten away from the filter that fails.
 
 use nalgebra::{Matrix3, Vector2, Vector4};
 use printer_physics::catenary::{self, Catenary};

@@ -16,26 +16,22 @@
 //! K_D e'), e' = q_ref' - q_B' from the measured plate rates. The thesis leaves D out "since
 //! the actuators have sufficient damping" (7-3), but the leg dampers hardly reach the plate's
 //! swing, x_B coupled with beta (and y_B with alpha): with I_B = 1 kg m^2 and the plate
-//! points only 0.12 m from the centre, G G^T has 0.0094 on beta against 2.17 on x and a
-//! coupling of 0.118 (83 % of the geometric mean), so K_P of (8-1) gives beta 24 N m/rad and
-//! a 4.8 rad/s swing damped at about 7 % by the legs, which the integral then destabilizes
-//! (measured in the step-response test: a 1 cm step never settles, the swing grows). K_D =
-//! 0 is (7-2) exactly.
+//! points only 0.12 m from the centre, G G^T is small on beta against x and couples the two
+//! strongly, so K_P of (8-1) gives a slow tilt swing that the legs barely damp and the
+//! integral then destabilizes (the step-response test `fine_step` shows it: without K_D a
+//! centimetre step never settles). K_D = 0 is (7-2) exactly.
 //!
 //! A second addition, switchable (`enable_fine_ff`): a feed-forward of the plate's weight and
 //! of the reference's acceleration, the generalized force m (a_ref,x, a_ref,y, g, 0, 0, 0)
 //! turned into leg forces by G^-1, with m the plate and the legs' moving parts
 //! ([`Nominal::plate_mass`]). Without it the PI must build the holding force from the error
-//! and the plate lags the track: measured with the coarse plant in the loop, the nozzle error
-//! e_B over the first 40 s of the square at 0.5 m/s is 1.7 mm without and 0.21 mm with it
-//! (test `nozzle`).
+//! and the plate lags the track (test `nozzle`, with the coarse plant in the loop).
 //!
-//! The improved fine stage of issue 9, each term a parameter: the first two on by default,
-//! the third opt-in; with all three off the fine stage is as it was, and with K_D = 0 and
-//! `enable_fine_ff` off too it is (7-2) exactly. Measured on the circle, square and full story
-//! at 0.1-0.5 m/s with wind, support deflection and 0.1-0.2 m of anchor misalignment in the
-//! orchestrator (Gauss-Seidel), the nozzle error past the first second goes from up to 3.0 mm
-//! to 0.95 mm with the defaults and 0.36 mm with all three (test `nozzle_order`):
+//! Three further terms, each a parameter: the first two on by default, the third opt-in; with
+//! all three off the fine stage is the one above, and with K_D = 0 and `enable_fine_ff` off
+//! too it is (7-2) exactly. Together they bring the nozzle error of a misaligned, deflecting
+//! plant in the wind under a Gauss-Seidel master down by a factor of several (test
+//! `nozzle_order`; the thesis campaign in docs/ has the figures):
 //! - the PI integrates the error its leg forces were computed from (`fine_pi_sampled`, see
 //!   the model's `Issued`): removes the one-step lag v h that a Gauss-Seidel master's order
 //!   gave the integral;
@@ -44,8 +40,8 @@
 //!   the tilt the coarse error gives them to m (a_ref, g);
 //! - the dampers' pull by the base's motion is cancelled ([`leg_damping_feed_forward`],
 //!   `f_p_ff_B`): the feed-forward of the measured coarse motion into the platform. It cuts
-//!   the misaligned plant's start transient from 21 mm to 2.9 mm, but it is off by default:
-//!   it also makes the nozzle four times less sensitive to the wind, below what the libcosim
+//!   the misaligned plant's start transient several times over, but it is off by default: it
+//!   also makes the nozzle much less sensitive to the wind, below what the libcosim
 //!   cross-check's negative test (`test_a_missed_parameter_is_far_outside_the_tolerance`)
 //!   expects a missed wind binding to show in x_B.
 
@@ -62,8 +58,8 @@ pub const KP_8_1: [f64; 6] = [3500.0, 3500.0, 2500.0, 2500.0, 2500.0, 1500.0];
 /// See [`KP_8_1`].
 pub const KI_8_1: [f64; 6] = [2500.0, 2500.0, 1500.0, 1500.0, 1500.0, 1500.0];
 /// Default K_D diagonal [N s/m, N m s/rad]: about critical damping of each coordinate's K_P
-/// of (8-1) through G G^T at the nominal pose with the plate's masses (a 1 cm step then
-/// settles to 2 % in 1.1 s without overshoot; half these values: 4.1 s and 15 %).
+/// of (8-1) through G G^T at the nominal pose with the plate's masses, so that a step settles
+/// without overshoot (test `fine_step`).
 pub const KD_DEFAULT: [f64; 6] = [200.0, 200.0, 200.0, 1000.0, 1000.0, 600.0];
 
 /// The fine stage's gains beyond the PI: the derivative diagonal.

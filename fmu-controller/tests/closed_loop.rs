@@ -1,4 +1,4 @@
-//! The closed-loop test: the controller (through its FMI instance) and the nominal
+//! The closed-loop test of the coarse stage: the controller (through its FMI instance) and the nominal
 //! coarse plant (crate `fmu-coarse`) in-process, no wind, the circle at 0.1 m/s.
 
 mod common;

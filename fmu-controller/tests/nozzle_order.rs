@@ -74,10 +74,9 @@ fn under_gauss_seidel_the_improved_fine_stage_removes_the_one_step_lag() {
         Order::GaussSeidel,
     );
     report("nominal plant", &lagging, &fixed);
-    // The lag: close to v h = 2.5 mm along the track (measured 2.57 mm).
+    // The lag: close to v h = 2.5 mm along the track.
     assert!(lagging.e_b > 2.0e-3, "{}", lagging.e_b);
-    // Without it the nozzle stays within 0.5 mm (measured 0.27 mm), nearly ten times closer
-    // (5x asserted).
+    // Without it the nozzle stays within 0.5 mm, several times closer.
     assert!(fixed.e_b < 0.5e-3, "{}", fixed.e_b);
     assert!(
         lagging.e_b > 5.0 * fixed.e_b,
@@ -110,12 +109,12 @@ fn with_a_misaligned_deflecting_support_the_improved_controller_stays_within_1_m
     println!("coarse error before: {:.3e} m", old.e_a);
     // On the nominal anchors the coarse error reaches 0.2 m, twice the platform's +-0.1 m
     // stroke, and the plant starts away from the equilibrium the controller believes in: the
-    // unit jumps some 0.13 m in 0.1 s. Measured: 3.0 mm after the first second, 21.8 mm in it.
+    // unit jumps more than a decimetre in the first tenth of a second.
     assert!(old.e_a > 0.1, "{}", old.e_a);
     assert!(old.e_b_late > 2.0e-3, "{}", old.e_b_late);
-    // On the identified anchors: 22 mm of coarse error, all of it in the jump (this plant
-    // starts in the nominal equilibrium, not its own), and the nozzle within 0.36 mm after
-    // the first second. In it: 0.77 mm with the dampers' pull cancelled, 2.2 mm without.
+    // On the identified anchors the coarse error is that of the jump alone (this plant starts
+    // in the nominal equilibrium, not its own), and the nozzle stays within half a millimetre
+    // after the first second; in it, closer with the dampers' pull cancelled than without.
     for run in [&new, &undamped] {
         assert!(run.e_a < 0.04, "{}", run.e_a);
         assert!(run.e_b_late < 0.5e-3, "{}", run.e_b_late);
@@ -132,7 +131,7 @@ fn where_the_inputs_of_do_step_are_those_of_the_outputs_the_sampled_pi_changes_n
     let mut sampled = controller("square", 0.5, &[]);
     let after = nozzle_loop(&mut sampled, 10.0);
     // Equal but for rounding: this loop's times k h and the instance's accumulated ones differ
-    // in the last bit, and the reference with them (measured 3e-16 m).
+    // in the last bit, and the reference with them.
     assert!(
         (before.e_b - after.e_b).abs() < 1e-12,
         "{} vs {}",
@@ -164,7 +163,6 @@ fn the_misaligned_anchors_are_identified_and_the_feed_forward_follows_the_yaw() 
         "identified anchors: worst miss {worst:.3e} m; e_A {:.3e} m",
         run.e_a
     );
-    // Measured: 0.25 mm after 40 s.
     assert!(worst < 1e-3, "{worst}");
     // The unit turns on these anchors; spanned at a level unit the feed-forward holds it off
     // the track (ff_yaw_filter = 0), spanned at its slow yaw (the default) much less.
@@ -177,7 +175,6 @@ fn the_misaligned_anchors_are_identified_and_the_feed_forward_follows_the_yaw() 
         "coarse error after 10 s: {:.3e} m at the slow yaw, {:.3e} m level",
         run.e_a_late, flat.e_a_late
     );
-    // Measured: 1.28 mm against 6.75 mm.
     assert!(run.e_a_late < 2e-3, "{}", run.e_a_late);
     assert!(flat.e_a_late > 3.0 * run.e_a_late, "{}", flat.e_a_late);
 }

@@ -27,16 +27,15 @@
 //!   edge logs a warning.
 //! - The leg forces `f_1..f_6` start at the inverse-statics forces of the nominal pose under
 //!   the default base with the default parameters (computed when the model is declared), so a
-//!   simulation with every default rests; the legs hold the hanging plate in tension (about
-//!   -20.4 N each).
+//!   simulation with every default rests; the legs hold the hanging plate in tension.
 //! - Beyond SPEC 7's names the FMU outputs the rates `vx_B`, `vy_B`, `vz_B`, `dalpha_B`,
 //!   `dbeta_B`, `dzeta_B` and `leg_velocity_1..6`, and has the parameter `max_substep`.
 //!
 //! # A finding for the controller
 //! Under the task-space PI (7-2) with the gains (8-1) as printed, the linearized closed loop
-//! has a growing swing pair, 0.048 +- 4.14j 1/s (tests/pi_step.rs): I_B = 1 kg m^2 turned
-//! through 0.12 m lever arms makes the tilt slow and lightly damped, and the tilt integral gains
-//! add the phase lag that destabilizes it. Halving K_I for alpha and beta gives -0.019 1/s.
+//! has a growing swing pair (tests/pi_step.rs): I_B = 1 kg m^2 turned through 0.12 m lever
+//! arms makes the tilt slow and lightly damped, and the tilt integral gains add the phase lag
+//! that destabilizes it. Halving K_I for alpha and beta makes it decay.
 
 pub mod integrate;
 mod model;

@@ -1,4 +1,4 @@
-//! Energy conservation: no damping, no leg forces, a fixed base (issue 4).
+//! Energy conservation: no damping, no leg forces, a fixed base.
 //!
 //! The plate starts tilted and moving and falls under gravity with its legs sliding freely; the
 //! Lagrangian system conserves T + V exactly, so the drift measures the integrator and the

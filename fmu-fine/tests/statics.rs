@@ -102,9 +102,8 @@ fn a_tilted_base_moves_the_equilibrium_with_it() {
         "drift at the tilted equilibrium {rest_drift:e}"
     );
     // From the old pose the plate travels there; the swing modes are lightly damped (the legs
-    // damp the plate's 1 kg m^2 tilt through 0.12 m lever arms) and decay at about 0.4 1/s,
-    // so after 20 s some 1e-3 of the 82 mm travel is left; the tilt, slowest, keeps 1-2 % of
-    // its 5 degrees (7e-4 rad measured).
+    // damp the plate's 1 kg m^2 tilt through 0.12 m lever arms), so after 20 s a little of the
+    // travel is left, most of it in the tilt, the slowest.
     let end = settle(
         &plant,
         a,

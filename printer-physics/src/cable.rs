@@ -135,7 +135,7 @@ pub fn tension_distribution(
 
 /// The least-norm x with `a x = b` for a 2x4 `a` (zero columns allowed), in closed form:
 /// a^T (a a^T)^-1 b at full row rank, a^T b / |a|^2 at rank one. nalgebra's iterative SVD
-/// leaves a relative residual of about 1e-8 on such padded matrices, too coarse for the
+/// leaves a relative residual far above rounding on such padded matrices, too coarse for the
 /// balance test of [`tension_distribution`].
 fn least_norm(a: &Matrix2x4<f64>, b: &Vector2<f64>) -> Vector4<f64> {
     let g = a * a.transpose();
@@ -217,8 +217,8 @@ mod tests {
     #[test]
     fn distribution_balances_to_rounding_off_a_symmetric_pose() {
         // Regression: at x = -4.5 m with a 1e-9 rad tilt (the equilibrium solver's finite
-        // differences), an SVD-based pseudo-inverse left a residual of 7e-4 N and no candidate
-        // passed the balance test.
+        // differences), an SVD-based pseudo-inverse left a residual above the tolerance and
+        // no candidate passed the balance test.
         let m = Matrix2x4::new(
             -0.3228269928764982,
             -0.3228269884828247,

@@ -1,7 +1,7 @@
 //! Closed loop of the *nonlinear* coarse plant (fmu-coarse's equations of motion and RK4
 //! integrator, the code its FMU runs) with the discrete H-infinity controller, at a pose's
-//! pre-tension equilibrium (issue 6: "the designed controller stabilizes the nonlinear coarse
-//! plant in closed loop, with pre-tension, at the origin and at the four corners").
+//! pre-tension equilibrium: the check that the designed controller stabilizes the nonlinear
+//! coarse plant in closed loop, with pre-tension, at the origin and at the four corners.
 //!
 //! The controller runs at the 5 ms step with direct feedthrough, as in the controller FMU:
 //! `u[k] = C x[k] + D e[k]`, `x[k+1] = A x[k] + B e[k]`, `e = (x, y) - (x_A, y_A)`, the torques

@@ -1,5 +1,10 @@
-//! Robust control design numerics (issue 6, SPEC section 5), pure functions on nalgebra
-//! `DMatrix<f64>`:
+//! Robust control design numerics (SPEC section 5), pure functions on nalgebra
+//! `DMatrix<f64>`.
+//!
+//! In the plant-controller loop this crate works offline, before any run: it linearizes the
+//! coarse plant (crate `fmu-coarse`), synthesizes the coarse stage's H-infinity controller and
+//! writes it as the controller FMU's `hinf.json` (crate `hinf-file`), which the controller
+//! then runs every step. Its modules:
 //!
 //! - [`ss`]: state-space models, partitioned generalized plants, lower LFT, the JSON formats;
 //! - [`riccati`]: CARE with indefinite quadratic term (matrix sign function + Newton), Lyapunov;

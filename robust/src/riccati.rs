@@ -225,7 +225,7 @@ pub fn care_with_floor(
     // Stable subspace = null(S + I) = range [I; X], so [S12; S22 + I] X = -[S11 + I; S21]
     // (Roberts 1971), solved in the least-squares sense by Householder QR (backward stable).
     // (An orthonormal basis from an SVD of (I - S)/2 would be neater, but nalgebra 0.35's SVD
-    // loses accuracy on such oblique projectors: reconstruction errors of 1e-1 were measured.)
+    // loses accuracy on such oblique projectors: the basis it gives does not reconstruct them.)
     let mut lhs = DMatrix::zeros(2 * n, n);
     lhs.view_mut((0, 0), (n, n))
         .copy_from(&s.view((0, n), (n, n)));

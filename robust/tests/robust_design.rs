@@ -105,7 +105,7 @@ fn dk_iteration_descends_from_the_unscaled_design() {
             );
         }
     }
-    // Measured: at D = I the H-infinity design on (5-52) has gamma 2.09 (the D11 floor
+    // At D = I the H-infinity design on (5-52) has gamma 2.09 (the D11 floor
     // |W_e(inf)| = 2 from u_Delta to z2) but mu 0.9961, decided at low frequency; then 0.9911
     // and 0.9864, each D-step letting the next K-step trade a little more of S for T there.
     // Where a D-step lands in its flat directions depends on rounding (see `static_scales`),
@@ -131,7 +131,7 @@ fn dk_iteration_descends_from_the_unscaled_design() {
 }
 
 /// The D scales of the robust design's kept K-step (the 16th), as `coarse_design --robust`
-/// measured them (`design.figures.dk.iterations[15].d` of `hinf_robust.json`).
+/// found them (`design.figures.dk.iterations[15].d` of `hinf_robust.json`).
 const KEPT_D: [f64; 2] = [2.810113823839921, 2.7829374052574947];
 
 #[test]

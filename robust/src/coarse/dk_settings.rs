@@ -14,10 +14,10 @@ pub fn dk_grid() -> Vec<f64> {
 /// The DK-iteration settings of the robust design (thesis 5-4-10) on (5-52), at most
 /// `max_iterations` K-steps.
 ///
-/// Each DK step lowers mu by 0.01-0.5 % on this problem (mu is decided at low frequency, where
+/// Each DK step lowers mu only a little on this problem (mu is decided at low frequency, where
 /// `mu ~ |W_Delta T| + |W_e S W_r|`, and every D-step lets the next K-step trade a little more
 /// of S for T). K-steps at 1.01 gamma_opt (the nominal design's factor) give back more than
-/// that (measured: mu 0.9965, then 0.9997, and the iteration stops); at 1.001 it descends,
+/// that (mu rises after the first step and the iteration stops); at 1.001 it descends,
 /// and the fastest controller pole is still the W_d copy at 2000 rad/s, not the near-infinite
 /// pole of the optimum. It stops when mu stops decreasing (a step gains less than 0.01 %).
 pub fn robust_dk_options(max_iterations: usize) -> DkOptions {

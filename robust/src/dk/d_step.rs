@@ -124,7 +124,7 @@ fn argmax(p: &[f64]) -> (usize, f64) {
 /// decoupled at low frequency, and the worse one decides), the others' scales are free in an
 /// interval, and the result lies somewhere in it. Tie-breaks were tried and rejected: pulling
 /// the free scales towards `start` (penalty 1e-6 per (log d)^2) or to a Frobenius balance made
-/// the iteration stall at mu 0.986 instead of 0.966 (measured), since the next K-step gains
+/// the iteration stall well above the mu it reaches without them, since the next K-step gains
 /// only where the free channel's scale has moved too.
 ///
 /// The search runs on an active set of frequencies, the local maxima of the profile at

@@ -18,10 +18,10 @@ pub fn scale_plant(p: &GeneralizedPlant, d: &[f64]) -> GeneralizedPlant {
 
 /// K-step: the gamma iteration on the (scaled) plant, then the central controller at
 /// `gamma_factor * gamma_opt`. Close to the optimum the Riccati tests are not reliable in
-/// floating point (measured on (5-52) at one D: at 1.0001 gamma_opt a "feasible" controller
-/// whose closed loop exceeds gamma, at 1.0005 and 1.001 an X that is not stabilizing, at
-/// 1.002 a valid design), so a controller counts only if its closed loop is stable and within
-/// its gamma; otherwise the distance to the optimum is doubled, up to 64 times.
+/// floating point (on (5-52), just above gamma_opt they pass "feasible" controllers whose
+/// closed loop exceeds gamma, and a little further an X that is not stabilizing), so a
+/// controller counts only if its closed loop is stable and within its gamma; otherwise the
+/// distance to the optimum is doubled, up to 64 times.
 pub(super) fn k_step(
     p: &GeneralizedPlant,
     opts: &HinfOptions,

@@ -1,4 +1,4 @@
-//! `coarse_design`: the coarse stage's H-infinity design (issue 6, SPEC section 5) in one run.
+//! `coarse_design`: the coarse stage's H-infinity design (SPEC section 5) in one run.
 //!
 //! 1. Linearizes the coarse plant (fmu-coarse, default parameters, 1 % structural damping) at the
 //!    origin and on the 1 m grid over the 9 m x 6 m site, each at its own pre-tension
