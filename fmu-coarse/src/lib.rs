@@ -7,12 +7,13 @@
 //! stage takes the pose as the base of its Stewart-Gough platform.
 //!
 //! Layers, each usable without FMI:
-//! - [`params`]: every parameter with its default and check;
+//! - [`params`]: every parameter with its default (the design values of
+//!   `printer_physics::nominal`, which the controller's model shares) and check;
 //! - [`plant`]: the constants derived from them;
 //! - [`dynamics`]: the equations of motion (generic over the scalar, for dual numbers);
 //! - [`energy`]: stored energy and the power of the non-potential terms;
 //! - [`equilibrium`], [`setup`]: pre-tension equilibria and consistent initialization;
-//! - [`integrate`]: RK4 sub-steps inside a communication step;
+//! - [`integrate`]: a communication step in the shared RK4's sub-steps, watching for slack;
 //! - [`wind`]: drag force and the seeded turbulence model;
 //! - [`linearize`]: A, B, B_d, C at any pose, for the controller design tools;
 //! - [`model`], [`vars`]: the FMI model ([`CoarseStage`]) on the `fmi-export` layer.
