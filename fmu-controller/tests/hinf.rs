@@ -8,6 +8,7 @@ use std::path::Path;
 use common::{Fmu, STEP};
 use fmi_export::Status;
 use fmu_controller::Controller;
+use hinf_file::HinfFile;
 use serde_json::{json, Value};
 
 /// A one-state controller: x[k+1] = 0.5 x[k] + e_x[k], u = C x + D e.
@@ -61,7 +62,7 @@ fn a_one_state_controller_runs_as_its_equations_say() {
         c.log.text()
     );
     // The unit sits 1 cm left of the reference and 2 cm below it.
-    assert_eq!(c.set(&[("x_A", -0.01), ("y_A", -0.02)]), Status::Ok);
+    assert_eq!(c.set_reals(&[("x_A", -0.01), ("y_A", -0.02)]), Status::Ok);
     // t = 0: the state is zero, u = D e.
     assert!((c.get("tau_hinf_1") - 0.1).abs() < 1e-15);
     assert!((c.get("tau_hinf_2") - 0.2).abs() < 1e-15);
@@ -193,10 +194,13 @@ fn a_serialized_snapshot_restores_every_state_bit_for_bit() {
         assert_eq!(c.set_bool(name, true), Status::Ok);
     }
     assert_eq!(c.set_string("trajectory", "full_story"), Status::Ok);
-    assert_eq!(c.set(&[("tau_min", -1e6), ("tau_max", 1e6)]), Status::Ok);
+    assert_eq!(
+        c.set_reals(&[("tau_min", -1e6), ("tau_max", 1e6)]),
+        Status::Ok
+    );
     assert_eq!(c.initialize(), Status::Ok, "{}", c.log.text());
     assert_eq!(
-        c.set(&[("x_A", -0.01), ("y_A", 0.003), ("x_B", 0.002)]),
+        c.set_reals(&[("x_A", -0.01), ("y_A", 0.003), ("x_B", 0.002)]),
         Status::Ok
     );
     let names = ["tau_1", "tau_hinf_4", "tau_pi_2", "f_3", "x_ref"];
@@ -229,6 +233,27 @@ fn both_shipped_designs_load_and_hold_the_figures_they_were_designed_with() {
         assert!(
             log.contains(&format!("'{design}' of order {order} (gamma {gamma}")),
             "{log}"
+        );
+    }
+}
+
+#[test]
+fn the_shipped_files_are_the_shared_type_and_nothing_of_them_is_lost() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    for name in [
+        "resources/hinf.json",
+        "resources/hinf_robust.json",
+        "tests/data/hinf_two_state.json",
+    ] {
+        let text = std::fs::read_to_string(root.join(name)).expect("shipped file");
+        let file: HinfFile = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let content: Value = serde_json::from_str(&text).unwrap();
+        assert_eq!(serde_json::to_value(&file).unwrap(), content, "{name}");
+        // Written as the design tool writes it: the text of the content, keys sorted.
+        assert_eq!(
+            serde_json::to_string(&file).unwrap(),
+            serde_json::to_string(&content).unwrap(),
+            "{name}"
         );
     }
 }

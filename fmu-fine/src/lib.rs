@@ -2,12 +2,14 @@
 //!
 //! In the plant-controller loop it takes the coarse stage's pose (the base) and the
 //! controller's six leg forces, and returns the plate's pose, velocities, leg lengths and leg
-//! rates. The physics is the thesis's 3-4 as SPEC 3 corrects it: [`energy`] holds the
-//! Lagrangian as weighted mass points r_k(q) (plate centre, plate axes for the rotation, two
-//! points per leg), [`dynamics`] differentiates their position functions automatically into
-//! Lagrange's equations for point masses, [`integrate`] steps them; the geometry is shared
-//! with the controller in `printer_physics::platform`. [`FineStage`] is the FMI model that
-//! `fmu-fine-export` exports.
+//! rates. The physics is the thesis's 3-4 as SPEC 3 corrects it, shared with the controller's
+//! inverse dynamics in `printer_physics`: `platform_energy` holds the Lagrangian as weighted
+//! mass points r_k(q) (plate centre, plate axes for the rotation, two points per leg),
+//! `platform_dynamics` differentiates their position functions automatically into Lagrange's
+//! equations for point masses, and `platform` holds the geometry. This crate adds the plant's
+//! parameters ([`params`], defaults from `printer_physics::nominal`), [`integrate`], which
+//! steps the equations with the shared RK4, the stroke check ([`stroke`]) and [`FineStage`],
+//! the FMI model that `fmu-fine-export` exports.
 //!
 //! # Modelling choices where thesis and SPEC are silent
 //! - h_AB is the vertical distance between base and plate attachment points at the nominal
@@ -25,19 +27,16 @@
 //!   edge logs a warning.
 //! - The leg forces `f_1..f_6` start at the inverse-statics forces of the nominal pose under
 //!   the default base with the default parameters (computed when the model is declared), so a
-//!   simulation with every default rests; the legs hold the hanging plate in tension (about
-//!   -20.4 N each).
+//!   simulation with every default rests; the legs hold the hanging plate in tension.
 //! - Beyond SPEC 7's names the FMU outputs the rates `vx_B`, `vy_B`, `vz_B`, `dalpha_B`,
 //!   `dbeta_B`, `dzeta_B` and `leg_velocity_1..6`, and has the parameter `max_substep`.
 //!
 //! # A finding for the controller
 //! Under the task-space PI (7-2) with the gains (8-1) as printed, the linearized closed loop
-//! has a growing swing pair, 0.048 +- 4.14j 1/s (tests/pi_step.rs): I_B = 1 kg m^2 turned
-//! through 0.12 m lever arms makes the tilt slow and lightly damped, and the tilt integral gains
-//! add the phase lag that destabilizes it. Halving K_I for alpha and beta gives -0.019 1/s.
+//! has a growing swing pair (tests/pi_step.rs): I_B = 1 kg m^2 turned through 0.12 m lever
+//! arms makes the tilt slow and lightly damped, and the tilt integral gains add the phase lag
+//! that destabilizes it. Halving K_I for alpha and beta makes it decay.
 
-pub mod dynamics;
-pub mod energy;
 pub mod integrate;
 mod model;
 pub mod params;

@@ -1,11 +1,11 @@
 //! Statics: inverse-statics leg forces hold the plate, and a tilted base moves the equilibrium
 //! the way the geometry predicts.
 
-use fmu_fine::dynamics::{holding_forces, Base, Plant};
 use fmu_fine::integrate::{advance, State};
 use fmu_fine::params::Params;
 use nalgebra::{Vector3, Vector6};
 use printer_physics::platform::{base_points, nominal_plate_pose, relative_pose, BasePose};
+use printer_physics::platform_dynamics::{holding_forces, Base, Plant};
 
 fn settle(
     plant: &Plant,
@@ -102,9 +102,8 @@ fn a_tilted_base_moves_the_equilibrium_with_it() {
         "drift at the tilted equilibrium {rest_drift:e}"
     );
     // From the old pose the plate travels there; the swing modes are lightly damped (the legs
-    // damp the plate's 1 kg m^2 tilt through 0.12 m lever arms) and decay at about 0.4 1/s,
-    // so after 20 s some 1e-3 of the 82 mm travel is left; the tilt, slowest, keeps 1-2 % of
-    // its 5 degrees (7e-4 rad measured).
+    // damp the plate's 1 kg m^2 tilt through 0.12 m lever arms), so after 20 s a little of the
+    // travel is left, most of it in the tilt, the slowest.
     let end = settle(
         &plant,
         a,
@@ -139,7 +138,7 @@ fn holding_forces_balance_the_plate_weight_by_newton_euler() {
     let params = Params::default();
     let geometry = params.geometry;
     let plant = Plant {
-        masses: fmu_fine::energy::Masses {
+        masses: printer_physics::platform_energy::Masses {
             m_1: 0.0,
             m_2: 0.0,
             ..params.masses()
