@@ -1,10 +1,15 @@
 //! [`Declare`]: how a model builds its variable table, with the checks that keep it valid.
+//!
+//! Models declare their variables through `#[derive(Variables)]` structs ([`crate::fields`]);
+//! every mistake a declaration can make (a duplicate name, an unknown unit, a start value
+//! outside its range, a dependency on no input) is collected here and reported by
+//! [`Declare::finish`], which every instantiation and every test of a table calls.
 
+use std::ops::Range;
+
+use crate::fields::{Kind, Spec, Variables};
 use crate::units;
-use crate::variable::{
-    BoolRef, Causality, Initial, IntRef, RealRef, Start, StrRef, Table, VarHandle, Variability,
-    Variable,
-};
+use crate::variable::{Causality, Start, Table, VarType, Variable};
 
 /// A declaration mistake, found when the table is built (tests build every table).
 #[derive(Debug, thiserror::Error, PartialEq)]
@@ -20,30 +25,37 @@ pub enum DeclareError {
         /// Offending unit.
         unit: String,
     },
-    /// A dependency that is not an input, or declared on a non-output.
+    /// A dependency declared on a variable that is not an output.
     #[error("variable `{0}`: dependencies must go from an output to inputs")]
     BadDependency(String),
+    /// A dependency that names no input.
+    #[error(
+        "variable `{name}`: depends on `{dependency}`, which names no input declared before it"
+    )]
+    UnknownDependency {
+        /// The output.
+        name: String,
+        /// The name it gave.
+        dependency: String,
+    },
     /// Range with min > max or a start value outside it.
     #[error("variable `{0}`: empty range or start value outside its range")]
     BadRange(String),
+    /// The model description could not be written (a text XML cannot hold).
+    #[error("the model description cannot be written: {0}")]
+    Xml(String),
+    /// An attribute the variable's kind or type does not allow.
+    #[error("variable `{name}`: {why}")]
+    Misdeclared {
+        /// Variable (or array field) name.
+        name: String,
+        /// The rule it breaks.
+        why: &'static str,
+    },
 }
 
-/// Causality, variability and initial of one declaration.
-type Kind = (Causality, Variability, Option<Initial>);
-
-/// A parameter whose start value is its value until initialization ends.
-const FIXED_PARAMETER: Kind = (
-    Causality::Parameter,
-    Variability::Fixed,
-    Some(Initial::Exact),
-);
-
-/// A non-Real output, changing only at communication points.
-const DISCRETE_OUTPUT: Kind = (
-    Causality::Output,
-    Variability::Discrete,
-    Some(Initial::Calculated),
-);
+/// The spec of a whole struct declared with [`Declare::group`]: its fields carry their own.
+static GROUP: Spec = Spec::new("", Kind::Local);
 
 /// Collects the variables of one model. Built anew for every instance and for the XML.
 #[derive(Default)]
@@ -51,6 +63,10 @@ pub struct Declare {
     vars: Vec<Variable>,
     counts: [usize; 4],
     errors: Vec<DeclareError>,
+    /// Labels of the array elements being declared (of structs inside arrays).
+    context: Vec<String>,
+    /// The variables of every field declared so far, by the field's name.
+    fields: Vec<(&'static str, Range<usize>)>,
 }
 
 impl Declare {
@@ -59,198 +75,168 @@ impl Declare {
         Self::default()
     }
 
-    fn push(
+    /// Declares every field of `G` (a `#[derive(Variables)]` struct) with the start values of
+    /// `G::default()`, and returns the handles.
+    pub fn group<G: Variables>(&mut self) -> G::Refs {
+        G::declare(self, &GROUP, None)
+    }
+
+    /// Declares one field: what the derive's code calls for each field, in order.
+    pub fn field<T: Variables>(&mut self, spec: &'static Spec, start: Option<&T>) -> T::Refs {
+        let first = self.vars.len();
+        let refs = T::declare(self, spec, start);
+        self.fields.push((spec.name, first..self.vars.len()));
+        refs
+    }
+
+    pub(crate) fn enter(&mut self, label: impl Into<String>) {
+        self.context.push(label.into());
+    }
+
+    pub(crate) fn leave(&mut self) {
+        self.context.pop();
+    }
+
+    /// Records a mistake unless every element list of `spec` fits an array of `n`.
+    pub(crate) fn check_elements(&mut self, spec: &Spec, n: usize) {
+        let lists = [
+            spec.suffixes.len(),
+            spec.names.len(),
+            spec.table.len(),
+            spec.units.len(),
+            spec.descriptions.len(),
+        ];
+        if lists.iter().any(|&len| len != 0 && len != n) {
+            self.misdeclared(
+                spec.name,
+                "an element list's length differs from the array's",
+            );
+        }
+    }
+
+    fn misdeclared(&mut self, name: &str, why: &'static str) {
+        self.errors.push(DeclareError::Misdeclared {
+            name: name.to_string(),
+            why,
+        });
+    }
+
+    /// Declares one scalar variable of field `spec` (element `element` of an array field).
+    pub(crate) fn scalar(
         &mut self,
-        name: &str,
-        description: &str,
-        (causality, variability, initial): Kind,
+        spec: &'static Spec,
+        element: Option<usize>,
         start: Start,
-        unit: Option<&'static str>,
     ) -> (u32, u32) {
-        if self.vars.iter().any(|v| v.name == name) {
-            self.errors.push(DeclareError::Duplicate(name.to_string()));
+        let (mut name, unit, description) =
+            spec.resolve(element, self.context.last().map(String::as_str));
+        for label in &self.context {
+            name.push('_');
+            name.push_str(label);
         }
-        if let Some(u) = unit {
-            if units::lookup(u).is_none() {
-                self.errors.push(DeclareError::UnknownUnit {
-                    name: name.to_string(),
-                    unit: u.to_string(),
-                });
+        let ty = start.var_type();
+        let (causality, variability, initial) = spec.kind.attributes(ty, spec.tunable);
+        let start = if spec.kind.has_start() {
+            if start.is_none() {
+                self.misdeclared(&name, "a parameter or input needs a start value");
             }
-        }
-        let kind = match start {
-            Start::Real(_) => 0,
-            Start::Integer(_) => 1,
-            Start::Boolean(_) => 2,
-            Start::String(_) => 3,
+            start
+        } else {
+            start.cleared()
         };
+        if unit.is_some() && ty != VarType::Real {
+            self.misdeclared(&name, "only a Real has a unit");
+        }
+        if spec.tunable && spec.kind != Kind::Parameter {
+            self.misdeclared(&name, "only a parameter can be tunable");
+        }
+        if self.vars.iter().any(|v| v.name == name) {
+            self.errors.push(DeclareError::Duplicate(name.clone()));
+        }
+        if let Some(u) = unit.filter(|u| units::lookup(u).is_none()) {
+            self.errors.push(DeclareError::UnknownUnit {
+                name: name.clone(),
+                unit: u.to_string(),
+            });
+        }
+        let range = spec
+            .range
+            .filter(|_| self.range_fits(&name, ty, &start, spec));
+        let depends_on = self.dependencies(&name, causality, spec.depends);
+        let kind = start.store_index();
         let slot = self.counts[kind];
         self.counts[kind] += 1;
         let vr = self.vars.len() as u32;
         self.vars.push(Variable {
-            name: name.to_string(),
-            description: description.to_string(),
+            name,
+            description,
             causality,
             variability,
             initial,
             start,
             unit,
-            range: None,
-            depends_on: Vec::new(),
+            range,
+            depends_on,
             slot,
         });
         (vr, slot as u32)
     }
 
-    fn real(
-        &mut self,
-        name: &str,
-        unit: &'static str,
-        description: &str,
-        kind: Kind,
-        start: Option<f64>,
-    ) -> RealRef {
-        let (vr, slot) = self.push(name, description, kind, Start::Real(start), Some(unit));
-        RealRef { vr, slot }
-    }
-
-    /// A Real input with the value it holds until the master sets it.
-    pub fn input_real(
-        &mut self,
-        name: &str,
-        unit: &'static str,
-        start: f64,
-        desc: &str,
-    ) -> RealRef {
-        let kind = (Causality::Input, Variability::Continuous, None);
-        self.real(name, unit, desc, kind, Some(start))
-    }
-
-    /// A Real output, computed by the model.
-    pub fn output_real(&mut self, name: &str, unit: &'static str, desc: &str) -> RealRef {
-        let kind = (
-            Causality::Output,
-            Variability::Continuous,
-            Some(Initial::Calculated),
-        );
-        self.real(name, unit, desc, kind, None)
-    }
-
-    /// A fixed Real parameter.
-    pub fn parameter_real(
-        &mut self,
-        name: &str,
-        unit: &'static str,
-        start: f64,
-        desc: &str,
-    ) -> RealRef {
-        self.real(name, unit, desc, FIXED_PARAMETER, Some(start))
-    }
-
-    /// A Real the model computes from its parameters during initialization.
-    pub fn calculated_parameter_real(
-        &mut self,
-        name: &str,
-        unit: &'static str,
-        desc: &str,
-    ) -> RealRef {
-        let kind = (
-            Causality::CalculatedParameter,
-            Variability::Fixed,
-            Some(Initial::Calculated),
-        );
-        self.real(name, unit, desc, kind, None)
-    }
-
-    /// A Real internal variable, readable for inspection.
-    pub fn local_real(&mut self, name: &str, unit: &'static str, desc: &str) -> RealRef {
-        let kind = (
-            Causality::Local,
-            Variability::Continuous,
-            Some(Initial::Calculated),
-        );
-        self.real(name, unit, desc, kind, None)
-    }
-
-    /// A fixed Integer parameter.
-    pub fn parameter_integer(&mut self, name: &str, start: i32, desc: &str) -> IntRef {
-        let (vr, slot) = self.push(
-            name,
-            desc,
-            FIXED_PARAMETER,
-            Start::Integer(Some(start)),
-            None,
-        );
-        IntRef { vr, slot }
-    }
-
-    /// An Integer output.
-    pub fn output_integer(&mut self, name: &str, desc: &str) -> IntRef {
-        let (vr, slot) = self.push(name, desc, DISCRETE_OUTPUT, Start::Integer(None), None);
-        IntRef { vr, slot }
-    }
-
-    /// A fixed Boolean parameter.
-    pub fn parameter_bool(&mut self, name: &str, start: bool, desc: &str) -> BoolRef {
-        let (vr, slot) = self.push(
-            name,
-            desc,
-            FIXED_PARAMETER,
-            Start::Boolean(Some(start)),
-            None,
-        );
-        BoolRef { vr, slot }
-    }
-
-    /// A Boolean output (a flag that changes at communication points).
-    pub fn output_bool(&mut self, name: &str, desc: &str) -> BoolRef {
-        let (vr, slot) = self.push(name, desc, DISCRETE_OUTPUT, Start::Boolean(None), None);
-        BoolRef { vr, slot }
-    }
-
-    /// A fixed String parameter (for example a mode name).
-    pub fn parameter_string(&mut self, name: &str, start: &str, desc: &str) -> StrRef {
-        let start = Start::String(Some(start.to_string()));
-        let (vr, slot) = self.push(name, desc, FIXED_PARAMETER, start, None);
-        StrRef { vr, slot }
-    }
-
-    /// Makes a parameter tunable: settable between steps.
-    pub fn set_tunable(&mut self, h: impl VarHandle) {
-        let v = &mut self.vars[h.value_reference() as usize];
-        if v.causality == Causality::Parameter {
-            v.variability = Variability::Tunable;
+    /// Whether the declared range of `spec` is valid for this variable, recording why not.
+    fn range_fits(&mut self, name: &str, ty: VarType, start: &Start, spec: &Spec) -> bool {
+        let Some((min, max)) = spec.range else {
+            return false;
+        };
+        if ty != VarType::Real {
+            self.misdeclared(name, "only a Real has a range");
+            return false;
         }
-    }
-
-    /// Declares the inclusive range of a Real; the layer refuses values outside it.
-    pub fn set_range(&mut self, h: RealRef, min: f64, max: f64) {
-        let v = &mut self.vars[h.vr as usize];
-        let start_ok = match v.start {
-            Start::Real(Some(s)) => (min..=max).contains(&s),
+        let start_ok = match start {
+            Start::Real(Some(s)) => (min..=max).contains(s),
             _ => true,
         };
         if min.partial_cmp(&max).is_none_or(|o| o.is_gt()) || !start_ok {
-            self.errors.push(DeclareError::BadRange(v.name.clone()));
+            self.errors.push(DeclareError::BadRange(name.to_string()));
         }
-        v.range = Some((min, max));
+        true
     }
 
-    /// Declares that `output` depends directly (within one instant) on `inputs`.
-    pub fn depends(&mut self, output: impl VarHandle, inputs: &[&dyn VarHandle]) {
-        let ovr = output.value_reference() as usize;
-        let all_inputs = inputs
-            .iter()
-            .all(|h| self.vars[h.value_reference() as usize].causality == Causality::Input);
-        if self.vars[ovr].causality != Causality::Output || !all_inputs {
-            self.errors
-                .push(DeclareError::BadDependency(self.vars[ovr].name.clone()));
-            return;
+    /// The value references `names` denote: inputs by name, or every variable of an input
+    /// field by the field's name.
+    fn dependencies(&mut self, name: &str, causality: Causality, names: &[&str]) -> Vec<u32> {
+        if names.is_empty() {
+            return Vec::new();
         }
-        let deps = &mut self.vars[ovr].depends_on;
-        deps.extend(inputs.iter().map(|h| h.value_reference()));
-        deps.sort_unstable();
-        deps.dedup();
+        if causality != Causality::Output {
+            self.errors
+                .push(DeclareError::BadDependency(name.to_string()));
+            return Vec::new();
+        }
+        let is_input = |vr: usize| self.vars[vr].causality == Causality::Input;
+        let mut out = Vec::new();
+        let mut unknown = None;
+        for dep in names {
+            let before = out.len();
+            for (field, range) in &self.fields {
+                if field == dep && range.clone().all(is_input) {
+                    out.extend(range.clone().map(|vr| vr as u32));
+                }
+            }
+            let by_name = (0..self.vars.len()).filter(|&vr| self.vars[vr].name == *dep);
+            out.extend(by_name.filter(|&vr| is_input(vr)).map(|vr| vr as u32));
+            if out.len() == before {
+                unknown.get_or_insert(*dep);
+            }
+        }
+        if let Some(dep) = unknown {
+            self.errors.push(DeclareError::UnknownDependency {
+                name: name.to_string(),
+                dependency: dep.to_string(),
+            });
+        }
+        out.sort_unstable();
+        out.dedup();
+        out
     }
 
     /// The finished table, or the first declaration mistake.

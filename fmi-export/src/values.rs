@@ -7,6 +7,7 @@ use std::ops::{Index, IndexMut};
 
 use serde::{Deserialize, Serialize};
 
+use crate::fields::{Handles, VarError};
 use crate::variable::{BoolRef, IntRef, RealRef, Start, StrRef, Table};
 
 /// Current values of all variables of one instance.
@@ -37,6 +38,16 @@ impl Values {
             }
         }
         v
+    }
+
+    /// The value the handles of a `#[derive(Variables)]` struct (or a field of it) hold.
+    pub fn read<H: Handles>(&self, h: &H) -> Result<H::Value, VarError> {
+        h.read(self)
+    }
+
+    /// Stores `value` into the variables of the handles.
+    pub fn write<H: Handles>(&mut self, h: &H, value: &H::Value) {
+        h.write(value, self);
     }
 
     /// The value of a String variable.

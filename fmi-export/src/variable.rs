@@ -1,72 +1,12 @@
 //! The variable table: the one description of an FMU's variables.
 //!
-//! A model declares its variables once, through [`Declare`], and receives typed handles. The
+//! A model declares its variables once, through [`crate::Declare`], and receives typed handles. The
 //! same table then drives the value store, the get/set rules of the state machine, the model
 //! description, the HTML documentation and the GUID, so none of them can drift from the code.
 
 use serde::{Deserialize, Serialize};
 
-/// FMI 2.0 `causality`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    /// Set by the user before or during initialization.
-    Parameter,
-    /// Computed by the FMU from parameters during initialization.
-    CalculatedParameter,
-    /// Set by the master before each step.
-    Input,
-    /// Read by the master after each step.
-    Output,
-    /// Internal value, readable for inspection.
-    Local,
-}
-
-impl Causality {
-    /// The attribute value of the model description.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Causality::Parameter => "parameter",
-            Causality::CalculatedParameter => "calculatedParameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-            Causality::Local => "local",
-        }
-    }
-}
-
-/// FMI 2.0 `variability`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Variability {
-    /// Fixed after initialization.
-    Fixed,
-    /// May be changed between steps.
-    Tunable,
-    /// Changes only at communication points (all non-Real variables).
-    Discrete,
-    /// A Real that changes continuously.
-    Continuous,
-}
-
-impl Variability {
-    /// The attribute value of the model description.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Variability::Fixed => "fixed",
-            Variability::Tunable => "tunable",
-            Variability::Discrete => "discrete",
-            Variability::Continuous => "continuous",
-        }
-    }
-}
-
-/// FMI 2.0 `initial`: whether the start value is the initial value or is computed.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Initial {
-    /// The start value is the initial value.
-    Exact,
-    /// Computed during initialization; no start value.
-    Calculated,
-}
+pub use fmi_schema::fmi2::{BaseType as VarType, Causality, Initial, Variability};
 
 /// A start value, also fixing the variable's type.
 #[derive(Clone, Debug, PartialEq)]
@@ -79,31 +19,6 @@ pub enum Start {
     Boolean(Option<bool>),
     /// `String` variable.
     String(Option<String>),
-}
-
-/// The four FMI 2.0 base types.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum VarType {
-    /// fmi2Real.
-    Real,
-    /// fmi2Integer.
-    Integer,
-    /// fmi2Boolean.
-    Boolean,
-    /// fmi2String.
-    String,
-}
-
-impl VarType {
-    /// The element name of the model description.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            VarType::Real => "Real",
-            VarType::Integer => "Integer",
-            VarType::Boolean => "Boolean",
-            VarType::String => "String",
-        }
-    }
 }
 
 /// One variable of the table. Its value reference is its position in the table.
@@ -121,7 +36,7 @@ pub struct Variable {
     pub initial: Option<Initial>,
     /// Type and start value.
     pub start: Start,
-    /// Unit symbol from [`units`], Real only.
+    /// Unit symbol from [`crate::units`], Real only.
     pub unit: Option<&'static str>,
     /// Inclusive range, Real only.
     pub range: Option<(f64, f64)>,
@@ -131,15 +46,52 @@ pub struct Variable {
     pub slot: usize,
 }
 
-impl Variable {
+impl Start {
     /// The FMI base type.
     pub fn var_type(&self) -> VarType {
-        match self.start {
+        match self {
             Start::Real(_) => VarType::Real,
             Start::Integer(_) => VarType::Integer,
             Start::Boolean(_) => VarType::Boolean,
             Start::String(_) => VarType::String,
         }
+    }
+
+    /// Whether there is no value.
+    pub fn is_none(&self) -> bool {
+        match self {
+            Start::Real(x) => x.is_none(),
+            Start::Integer(x) => x.is_none(),
+            Start::Boolean(x) => x.is_none(),
+            Start::String(x) => x.is_none(),
+        }
+    }
+
+    /// The same type without a value (the start of a computed variable).
+    pub(crate) fn cleared(&self) -> Start {
+        match self {
+            Start::Real(_) => Start::Real(None),
+            Start::Integer(_) => Start::Integer(None),
+            Start::Boolean(_) => Start::Boolean(None),
+            Start::String(_) => Start::String(None),
+        }
+    }
+
+    /// Which of the value store's four vectors holds the variable.
+    pub(crate) fn store_index(&self) -> usize {
+        match self {
+            Start::Real(_) => 0,
+            Start::Integer(_) => 1,
+            Start::Boolean(_) => 2,
+            Start::String(_) => 3,
+        }
+    }
+}
+
+impl Variable {
+    /// The FMI base type.
+    pub fn var_type(&self) -> VarType {
+        self.start.var_type()
     }
 }
 
@@ -176,33 +128,6 @@ handle!(
     /// Handle of a String variable.
     StrRef
 );
-
-/// Anything that names a variable, for [`Declare::depends`].
-pub trait VarHandle {
-    /// The FMI value reference.
-    fn value_reference(&self) -> u32;
-}
-
-impl VarHandle for RealRef {
-    fn value_reference(&self) -> u32 {
-        self.vr
-    }
-}
-impl VarHandle for IntRef {
-    fn value_reference(&self) -> u32 {
-        self.vr
-    }
-}
-impl VarHandle for BoolRef {
-    fn value_reference(&self) -> u32 {
-        self.vr
-    }
-}
-impl VarHandle for StrRef {
-    fn value_reference(&self) -> u32 {
-        self.vr
-    }
-}
 
 /// The finished variable table of one model.
 #[derive(Clone, Debug)]

@@ -15,20 +15,7 @@ use crate::rules::{self, Mode};
 use crate::values::Values;
 use crate::variable::{Causality, Start, Table, Variability};
 
-/// An `fmi2Status`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-pub enum Status {
-    /// fmi2OK.
-    Ok = 0,
-    /// fmi2Warning.
-    Warning = 1,
-    /// fmi2Discard.
-    Discard = 2,
-    /// fmi2Error.
-    Error = 3,
-    /// fmi2Fatal.
-    Fatal = 4,
-}
+pub use fmi_schema::fmi2::Status;
 
 /// What get/set need to know of a variable, without its name.
 #[derive(Clone, Copy)]
@@ -67,10 +54,12 @@ pub struct Instance<M: Model> {
     resources: Option<PathBuf>,
 }
 
-fn fresh<M: Model>() -> Result<(M, Table), String> {
+fn fresh<M: Model>() -> Result<(M, Table, String), String> {
     let mut d = Declare::new();
     let model = M::declare(&mut d);
-    d.finish().map(|t| (model, t)).map_err(|e| e.to_string())
+    let table = d.finish().map_err(|e| e.to_string())?;
+    let guid = description::guid(&M::INFO, &table).map_err(|e| e.to_string())?;
+    Ok((model, table, guid))
 }
 
 impl<M: Model> Instance<M> {
@@ -83,9 +72,9 @@ impl<M: Model> Instance<M> {
     ) -> Option<Self> {
         let mut sink = sink;
         match fresh::<M>() {
-            Ok((model, table)) => Some(Instance {
+            Ok((model, table, guid)) => Some(Instance {
                 name: name.to_string(),
-                guid: description::guid(&M::INFO, &table),
+                guid,
                 values: Values::from_table(&table),
                 table,
                 model,
@@ -265,7 +254,7 @@ impl<M: Model> Instance<M> {
             return Status::Error;
         }
         match fresh::<M>() {
-            Ok((model, table)) => {
+            Ok((model, table, _)) => {
                 self.values = Values::from_table(&table);
                 self.model = model;
                 self.table = table;
