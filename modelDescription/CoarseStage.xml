@@ -1,23 +1,55 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CoarseStage" guid="{7bd434fb-25c8-48aa-02e4-8b2cb71cf30d}" description="Coarse stage of the dual-stage 3D concrete printer: printing unit on a crane and four sagging cables wound on torque-driven drums, with wind, misalignment and support deflection (thesis 3-3, 4-4)" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CoarseStage" guid="{b1b37c0f-6265-e09c-805b-2f0c60d8f449}" description="Coarse stage of the dual-stage 3D concrete printer: printing unit on a crane and four sagging cables wound on torque-driven drums, with wind, misalignment and support deflection (thesis 3-3, 4-4)" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CoarseStage" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
-    <Unit name="1"><BaseUnit/></Unit>
-    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
-    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
-    <Unit name="N.m.s/rad"><BaseUnit kg="1" m="2" s="-1" rad="-1"/></Unit>
-    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
-    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
-    <Unit name="Pa"><BaseUnit kg="1" m="-1" s="-2"/></Unit>
-    <Unit name="kg"><BaseUnit kg="1"/></Unit>
-    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
-    <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
-    <Unit name="m"><BaseUnit m="1"/></Unit>
-    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
-    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
-    <Unit name="rad"><BaseUnit rad="1"/></Unit>
-    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
-    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Debug information, when debug logging is on"/>
@@ -27,435 +59,327 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.005"/>
   <ModelVariables>
-    <!-- index 1 -->
     <ScalarVariable name="tau_1" valueReference="0" description="drum torque (3-6); positive winds cable in" causality="input" variability="continuous">
-      <Real start="2000.0" unit="N.m"/>
+      <Real unit="N.m" start="2000.0"/>
     </ScalarVariable>
-    <!-- index 2 -->
     <ScalarVariable name="tau_2" valueReference="1" description="drum torque (3-6); positive winds cable in" causality="input" variability="continuous">
-      <Real start="2000.0" unit="N.m"/>
+      <Real unit="N.m" start="2000.0"/>
     </ScalarVariable>
-    <!-- index 3 -->
     <ScalarVariable name="tau_3" valueReference="2" description="drum torque (3-6); positive winds cable in" causality="input" variability="continuous">
-      <Real start="2000.0" unit="N.m"/>
+      <Real unit="N.m" start="2000.0"/>
     </ScalarVariable>
-    <!-- index 4 -->
     <ScalarVariable name="tau_4" valueReference="3" description="drum torque (3-6); positive winds cable in" causality="input" variability="continuous">
-      <Real start="2000.0" unit="N.m"/>
+      <Real unit="N.m" start="2000.0"/>
     </ScalarVariable>
-    <!-- index 5 -->
     <ScalarVariable name="wind_speed" valueReference="4" description="wind speed, used when wind_mode = external" causality="input" variability="continuous">
-      <Real start="0.0" unit="m/s"/>
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 6 -->
     <ScalarVariable name="wind_direction" valueReference="5" description="wind direction from +Y (4-10), (4-11), used when wind_mode = external" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 7 -->
     <ScalarVariable name="x_A" valueReference="6" description="printing unit centre of mass x (global frame)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 8 -->
     <ScalarVariable name="y_A" valueReference="7" description="printing unit centre of mass y" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 9 -->
     <ScalarVariable name="z_A" valueReference="8" description="printing unit centre of mass z" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 10 -->
     <ScalarVariable name="phi_A" valueReference="9" description="printing unit angle phi, Q_A = Qz(psi) Qx(phi) Qy(theta) (3-5)" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 11 -->
     <ScalarVariable name="theta_A" valueReference="10" description="printing unit angle theta" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 12 -->
     <ScalarVariable name="psi_A" valueReference="11" description="printing unit angle psi" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 13 -->
     <ScalarVariable name="vx_A" valueReference="12" description="printing unit centre of mass velocity x" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 14 -->
     <ScalarVariable name="vy_A" valueReference="13" description="printing unit centre of mass velocity y" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 15 -->
     <ScalarVariable name="vz_A" valueReference="14" description="printing unit centre of mass velocity z" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 16 -->
     <ScalarVariable name="dphi_A" valueReference="15" description="rate of phi_A" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 17 -->
     <ScalarVariable name="dtheta_A" valueReference="16" description="rate of theta_A" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 18 -->
     <ScalarVariable name="dpsi_A" valueReference="17" description="rate of psi_A" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 19 -->
     <ScalarVariable name="phi_m_1" valueReference="18" description="drum angle; cable length l = l_0 - r_m phi_m" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 20 -->
     <ScalarVariable name="phi_m_2" valueReference="19" description="drum angle; cable length l = l_0 - r_m phi_m" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 21 -->
     <ScalarVariable name="phi_m_3" valueReference="20" description="drum angle; cable length l = l_0 - r_m phi_m" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 22 -->
     <ScalarVariable name="phi_m_4" valueReference="21" description="drum angle; cable length l = l_0 - r_m phi_m" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 23 -->
     <ScalarVariable name="omega_m_1" valueReference="22" description="drum angular velocity" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 24 -->
     <ScalarVariable name="omega_m_2" valueReference="23" description="drum angular velocity" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 25 -->
     <ScalarVariable name="omega_m_3" valueReference="24" description="drum angular velocity" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 26 -->
     <ScalarVariable name="omega_m_4" valueReference="25" description="drum angular velocity" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 27 -->
     <ScalarVariable name="tension_1" valueReference="26" description="cable tension at the drum, t_m of (3-6) (0 when slack)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 28 -->
     <ScalarVariable name="tension_2" valueReference="27" description="cable tension at the drum, t_m of (3-6) (0 when slack)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 29 -->
     <ScalarVariable name="tension_3" valueReference="28" description="cable tension at the drum, t_m of (3-6) (0 when slack)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 30 -->
     <ScalarVariable name="tension_4" valueReference="29" description="cable tension at the drum, t_m of (3-6) (0 when slack)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 31 -->
     <ScalarVariable name="H_1" valueReference="30" description="horizontal cable tension of the catenary (3-13) (0 when slack)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 32 -->
     <ScalarVariable name="H_2" valueReference="31" description="horizontal cable tension of the catenary (3-13) (0 when slack)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 33 -->
     <ScalarVariable name="H_3" valueReference="32" description="horizontal cable tension of the catenary (3-13) (0 when slack)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 34 -->
     <ScalarVariable name="H_4" valueReference="33" description="horizontal cable tension of the catenary (3-13) (0 when slack)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 35 -->
     <ScalarVariable name="sag_1" valueReference="34" description="mid-span sag of the cable below its chord (3-9)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 36 -->
     <ScalarVariable name="sag_2" valueReference="35" description="mid-span sag of the cable below its chord (3-9)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 37 -->
     <ScalarVariable name="sag_3" valueReference="36" description="mid-span sag of the cable below its chord (3-9)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 38 -->
     <ScalarVariable name="sag_4" valueReference="37" description="mid-span sag of the cable below its chord (3-9)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 39 -->
     <ScalarVariable name="deflection_1" valueReference="38" description="support deflection of the anchor along its cable, towards the unit (0 when off)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 40 -->
     <ScalarVariable name="deflection_2" valueReference="39" description="support deflection of the anchor along its cable, towards the unit (0 when off)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 41 -->
     <ScalarVariable name="deflection_3" valueReference="40" description="support deflection of the anchor along its cable, towards the unit (0 when off)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 42 -->
     <ScalarVariable name="deflection_4" valueReference="41" description="support deflection of the anchor along its cable, towards the unit (0 when off)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 43 -->
     <ScalarVariable name="F_wind_x" valueReference="42" description="wind force x at the centre of mass (4-10)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 44 -->
     <ScalarVariable name="F_wind_y" valueReference="43" description="wind force y at the centre of mass (4-11)" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 45 -->
     <ScalarVariable name="wind_speed_actual" valueReference="44" description="wind speed acting on the unit (model, input or 0)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 46 -->
     <ScalarVariable name="crane_tension" valueReference="45" description="crane cable tension" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 47 -->
     <ScalarVariable name="slack" valueReference="46" description="a cable was slack during the last step (it then carries no force)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 48 -->
     <ScalarVariable name="tau_eq_1" valueReference="47" description="drum torque of the start equilibrium (holds the unit at rest)" causality="calculatedParameter" variability="fixed">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 49 -->
     <ScalarVariable name="tau_eq_2" valueReference="48" description="drum torque of the start equilibrium (holds the unit at rest)" causality="calculatedParameter" variability="fixed">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 50 -->
     <ScalarVariable name="tau_eq_3" valueReference="49" description="drum torque of the start equilibrium (holds the unit at rest)" causality="calculatedParameter" variability="fixed">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 51 -->
     <ScalarVariable name="tau_eq_4" valueReference="50" description="drum torque of the start equilibrium (holds the unit at rest)" causality="calculatedParameter" variability="fixed">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 52 -->
     <ScalarVariable name="tension_eq_1" valueReference="51" description="cable tension of the start equilibrium" causality="calculatedParameter" variability="fixed">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 53 -->
     <ScalarVariable name="tension_eq_2" valueReference="52" description="cable tension of the start equilibrium" causality="calculatedParameter" variability="fixed">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 54 -->
     <ScalarVariable name="tension_eq_3" valueReference="53" description="cable tension of the start equilibrium" causality="calculatedParameter" variability="fixed">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 55 -->
     <ScalarVariable name="tension_eq_4" valueReference="54" description="cable tension of the start equilibrium" causality="calculatedParameter" variability="fixed">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 56 -->
     <ScalarVariable name="m_A" valueReference="55" description="mass of the printing unit (Table 4-3)" causality="parameter" variability="fixed">
-      <Real start="250.0" unit="kg"/>
+      <Real unit="kg" start="250.0"/>
     </ScalarVariable>
-    <!-- index 57 -->
     <ScalarVariable name="r_A" valueReference="56" description="radius of the cylindrical unit" causality="parameter" variability="fixed">
-      <Real start="0.4" unit="m"/>
+      <Real unit="m" start="0.4"/>
     </ScalarVariable>
-    <!-- index 58 -->
     <ScalarVariable name="h_A" valueReference="57" description="height of the unit; inertias m(3r^2+h^2)/12, m r^2/2" causality="parameter" variability="fixed">
-      <Real start="1.5" unit="m"/>
+      <Real unit="m" start="1.5"/>
     </ScalarVariable>
-    <!-- index 59 -->
     <ScalarVariable name="rho_c" valueReference="58" description="cable density (Table 4-1)" causality="parameter" variability="fixed">
-      <Real start="1000.0" unit="kg/m3"/>
+      <Real unit="kg/m3" start="1000.0"/>
     </ScalarVariable>
-    <!-- index 60 -->
     <ScalarVariable name="r_c" valueReference="59" description="cable radius" causality="parameter" variability="fixed">
-      <Real start="0.01" unit="m"/>
+      <Real unit="m" start="0.01"/>
     </ScalarVariable>
-    <!-- index 61 -->
-    <ScalarVariable name="E_c" valueReference="60" description="cable Young&apos;s modulus (already halved, Table 4-1)" causality="parameter" variability="fixed">
-      <Real start="60000000000.0" unit="Pa"/>
+    <ScalarVariable name="E_c" valueReference="60" description="cable Young's modulus (already halved, Table 4-1)" causality="parameter" variability="fixed">
+      <Real unit="Pa" start="60000000000.0"/>
     </ScalarVariable>
-    <!-- index 62 -->
     <ScalarVariable name="r_m" valueReference="61" description="drum radius (0.1 m: SPEC erratum of Table 4-2)" causality="parameter" variability="fixed">
-      <Real start="0.1" unit="m"/>
+      <Real unit="m" start="0.1"/>
     </ScalarVariable>
-    <!-- index 63 -->
     <ScalarVariable name="I_m" valueReference="62" description="drum inertia" causality="parameter" variability="fixed">
-      <Real start="1.0" unit="kg.m2"/>
+      <Real unit="kg.m2" start="1.0"/>
     </ScalarVariable>
-    <!-- index 64 -->
     <ScalarVariable name="f_m" valueReference="63" description="drum friction" causality="parameter" variability="fixed">
-      <Real start="50.0" unit="N.m.s/rad"/>
+      <Real unit="N.m.s/rad" start="50.0"/>
     </ScalarVariable>
-    <!-- index 65 -->
-    <ScalarVariable name="c_split" valueReference="64" description="split-point offset c from the centre of mass towards the cable&apos;s anchor" causality="parameter" variability="fixed">
-      <Real start="1.2" unit="m"/>
+    <ScalarVariable name="c_split" valueReference="64" description="split-point offset c from the centre of mass towards the cable's anchor" causality="parameter" variability="fixed">
+      <Real unit="m" start="1.2"/>
     </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="d_split" valueReference="65" description="height offset d of the split parts&apos; attachments (rigid split parts: no effect on the dynamics)" causality="parameter" variability="fixed">
-      <Real start="0.45" unit="m"/>
+    <ScalarVariable name="d_split" valueReference="65" description="height offset d of the split parts' attachments (rigid split parts: no effect on the dynamics)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.45"/>
     </ScalarVariable>
-    <!-- index 67 -->
     <ScalarVariable name="anchor_x_1" valueReference="66" description="nominal anchor (drum) x position, numbered clockwise from bottom-left" causality="parameter" variability="fixed">
-      <Real start="-6.823" unit="m"/>
+      <Real unit="m" start="-6.823"/>
     </ScalarVariable>
-    <!-- index 68 -->
     <ScalarVariable name="anchor_x_2" valueReference="67" description="nominal anchor (drum) x position, numbered clockwise from bottom-left" causality="parameter" variability="fixed">
-      <Real start="-6.823" unit="m"/>
+      <Real unit="m" start="-6.823"/>
     </ScalarVariable>
-    <!-- index 69 -->
     <ScalarVariable name="anchor_x_3" valueReference="68" description="nominal anchor (drum) x position, numbered clockwise from bottom-left" causality="parameter" variability="fixed">
-      <Real start="6.823" unit="m"/>
+      <Real unit="m" start="6.823"/>
     </ScalarVariable>
-    <!-- index 70 -->
     <ScalarVariable name="anchor_x_4" valueReference="69" description="nominal anchor (drum) x position, numbered clockwise from bottom-left" causality="parameter" variability="fixed">
-      <Real start="6.823" unit="m"/>
+      <Real unit="m" start="6.823"/>
     </ScalarVariable>
-    <!-- index 71 -->
     <ScalarVariable name="anchor_y_1" valueReference="70" description="nominal anchor y position" causality="parameter" variability="fixed">
-      <Real start="-4.549" unit="m"/>
+      <Real unit="m" start="-4.549"/>
     </ScalarVariable>
-    <!-- index 72 -->
     <ScalarVariable name="anchor_y_2" valueReference="71" description="nominal anchor y position" causality="parameter" variability="fixed">
-      <Real start="4.549" unit="m"/>
+      <Real unit="m" start="4.549"/>
     </ScalarVariable>
-    <!-- index 73 -->
     <ScalarVariable name="anchor_y_3" valueReference="72" description="nominal anchor y position" causality="parameter" variability="fixed">
-      <Real start="4.549" unit="m"/>
+      <Real unit="m" start="4.549"/>
     </ScalarVariable>
-    <!-- index 74 -->
     <ScalarVariable name="anchor_y_4" valueReference="73" description="nominal anchor y position" causality="parameter" variability="fixed">
-      <Real start="-4.549" unit="m"/>
+      <Real unit="m" start="-4.549"/>
     </ScalarVariable>
-    <!-- index 75 -->
     <ScalarVariable name="anchor_dx_1" valueReference="74" description="anchor misalignment in x, known to the plant only" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 76 -->
     <ScalarVariable name="anchor_dx_2" valueReference="75" description="anchor misalignment in x, known to the plant only" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 77 -->
     <ScalarVariable name="anchor_dx_3" valueReference="76" description="anchor misalignment in x, known to the plant only" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 78 -->
     <ScalarVariable name="anchor_dx_4" valueReference="77" description="anchor misalignment in x, known to the plant only" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 79 -->
     <ScalarVariable name="anchor_dy_1" valueReference="78" description="anchor misalignment in y" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 80 -->
     <ScalarVariable name="anchor_dy_2" valueReference="79" description="anchor misalignment in y" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 81 -->
     <ScalarVariable name="anchor_dy_3" valueReference="80" description="anchor misalignment in y" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 82 -->
     <ScalarVariable name="anchor_dy_4" valueReference="81" description="anchor misalignment in y" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 83 -->
     <ScalarVariable name="l_0" valueReference="82" description="reference cable length of l = l_0 - r_m phi_m" causality="parameter" variability="fixed">
-      <Real start="7.0" unit="m"/>
+      <Real unit="m" start="7.0"/>
     </ScalarVariable>
-    <!-- index 84 -->
     <ScalarVariable name="tau_pre" valueReference="83" description="pre-tension: least drum torque of the start equilibrium (4-4-3)" causality="parameter" variability="fixed">
-      <Real start="2000.0" unit="N.m"/>
+      <Real unit="N.m" start="2000.0"/>
     </ScalarVariable>
-    <!-- index 85 -->
     <ScalarVariable name="crane_stiffness" valueReference="84" description="crane cable stiffness (a 5 m Dyneema cable)" causality="parameter" variability="fixed">
-      <Real start="3769911.1843077517" unit="N/m"/>
+      <Real unit="N/m" start="3769911.1843077517"/>
     </ScalarVariable>
-    <!-- index 86 -->
     <ScalarVariable name="crane_length" valueReference="85" description="crane cable length from its tip to the top of the unit" causality="parameter" variability="fixed">
-      <Real start="5.0" unit="m"/>
+      <Real unit="m" start="5.0"/>
     </ScalarVariable>
-    <!-- index 87 -->
-    <ScalarVariable name="structural_damping" valueReference="86" description="fraction of critical damping on the crane&apos;s axial mode and the unit&apos;s rotations (0: the thesis)" causality="parameter" variability="fixed">
-      <Real start="0.01" unit="1"/>
+    <ScalarVariable name="structural_damping" valueReference="86" description="fraction of critical damping on the crane's axial mode and the unit's rotations (0: the thesis)" causality="parameter" variability="fixed">
+      <Real unit="1" start="0.01"/>
     </ScalarVariable>
-    <!-- index 88 -->
     <ScalarVariable name="g" valueReference="87" description="gravity" causality="parameter" variability="fixed">
-      <Real start="9.81" unit="m/s2"/>
+      <Real unit="m/s2" start="9.81"/>
     </ScalarVariable>
-    <!-- index 89 -->
     <ScalarVariable name="rho_air" valueReference="88" description="air density" causality="parameter" variability="fixed">
-      <Real start="1.225" unit="kg/m3"/>
+      <Real unit="kg/m3" start="1.225"/>
     </ScalarVariable>
-    <!-- index 90 -->
     <ScalarVariable name="C_w" valueReference="89" description="drag coefficient of the unit (4-12)" causality="parameter" variability="fixed">
-      <Real start="1.2" unit="1"/>
+      <Real unit="1" start="1.2"/>
     </ScalarVariable>
-    <!-- index 91 -->
     <ScalarVariable name="wind_mean" valueReference="90" description="mean wind speed of the turbulence model" causality="parameter" variability="fixed">
-      <Real start="9.0" unit="m/s"/>
+      <Real unit="m/s" start="9.0"/>
     </ScalarVariable>
-    <!-- index 92 -->
-    <ScalarVariable name="wind_std" valueReference="91" description="standard deviation of the turbulence model&apos;s wind speed" causality="parameter" variability="fixed">
-      <Real start="2.0" unit="m/s"/>
+    <ScalarVariable name="wind_std" valueReference="91" description="standard deviation of the turbulence model's wind speed" causality="parameter" variability="fixed">
+      <Real unit="m/s" start="2.0"/>
     </ScalarVariable>
-    <!-- index 93 -->
     <ScalarVariable name="wind_length_scale" valueReference="92" description="turbulence length scale (time constant = length / mean speed)" causality="parameter" variability="fixed">
-      <Real start="18.0" unit="m"/>
+      <Real unit="m" start="18.0"/>
     </ScalarVariable>
-    <!-- index 94 -->
-    <ScalarVariable name="wind_direction_mean" valueReference="93" description="direction of the model&apos;s wind, from +Y (4-10), (4-11)" causality="parameter" variability="fixed">
-      <Real start="0.7853981633974483" unit="rad"/>
+    <ScalarVariable name="wind_direction_mean" valueReference="93" description="direction of the model's wind, from +Y (4-10), (4-11)" causality="parameter" variability="fixed">
+      <Real unit="rad" start="0.7853981633974483"/>
     </ScalarVariable>
-    <!-- index 95 -->
     <ScalarVariable name="m_b" valueReference="94" description="support-structure mass per anchor (6-5-3)" causality="parameter" variability="fixed">
-      <Real start="2500.0" unit="kg"/>
+      <Real unit="kg" start="2500.0"/>
     </ScalarVariable>
-    <!-- index 96 -->
     <ScalarVariable name="d_b" valueReference="95" description="support-structure damping" causality="parameter" variability="fixed">
-      <Real start="15000.0" unit="N.s/m"/>
+      <Real unit="N.s/m" start="15000.0"/>
     </ScalarVariable>
-    <!-- index 97 -->
     <ScalarVariable name="k_b" valueReference="96" description="support-structure stiffness (6-2)" causality="parameter" variability="fixed">
-      <Real start="580000.0" unit="N/m"/>
+      <Real unit="N/m" start="580000.0"/>
     </ScalarVariable>
-    <!-- index 98 -->
     <ScalarVariable name="x_A_start" valueReference="97" description="start position x of the centre of mass (a pre-tension equilibrium)" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 99 -->
     <ScalarVariable name="y_A_start" valueReference="98" description="start position y" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 100 -->
     <ScalarVariable name="z_A_start" valueReference="99" description="height of the centre of mass and of the anchors" causality="parameter" variability="fixed">
-      <Real start="1.5" unit="m"/>
+      <Real unit="m" start="1.5"/>
     </ScalarVariable>
-    <!-- index 101 -->
     <ScalarVariable name="phi_A_start" valueReference="100" description="start angle phi added to the equilibrium" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 102 -->
     <ScalarVariable name="theta_A_start" valueReference="101" description="start angle theta added to the equilibrium" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 103 -->
     <ScalarVariable name="psi_A_start" valueReference="102" description="start angle psi added to the equilibrium" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 104 -->
     <ScalarVariable name="internal_step" valueReference="103" description="longest internal RK4 step" causality="parameter" variability="fixed">
-      <Real start="0.0005" unit="s"/>
+      <Real unit="s" start="0.0005"/>
     </ScalarVariable>
-    <!-- index 105 -->
     <ScalarVariable name="slack_tension" valueReference="104" description="horizontal tension below which a cable counts as slack and carries nothing" causality="parameter" variability="fixed">
-      <Real start="100.0" unit="N"/>
+      <Real unit="N" start="100.0"/>
     </ScalarVariable>
-    <!-- index 106 -->
     <ScalarVariable name="wind_mode" valueReference="105" description="wind source: off, model (seeded turbulence) or external (inputs wind_speed, wind_direction)" causality="parameter" variability="fixed">
       <String start="off"/>
     </ScalarVariable>
-    <!-- index 107 -->
     <ScalarVariable name="wind_seed" valueReference="106" description="seed of the turbulence model: same seed, same wind on every platform" causality="parameter" variability="fixed">
       <Integer start="1"/>
     </ScalarVariable>
-    <!-- index 108 -->
     <ScalarVariable name="deflection_enabled" valueReference="107" description="support-structure deflection: each anchor a guided mass-spring-damper (6-5-3)" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>

@@ -1,20 +1,46 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{bfcea52b-eb6c-5ff6-f1ff-34c0bbf56199}" description="Controller of the dual-stage 3D concrete printer: reference tracks, pre-tension, H-infinity, feed-forward and PI for the cable-driven coarse stage, task-space PI for the Stewart-Gough fine stage" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{d988e735-2c09-8534-c1e3-d9d905f8ac73}" description="Controller of the dual-stage 3D concrete printer: reference tracks, pre-tension, H-infinity, feed-forward and PI for the cable-driven coarse stage, task-space PI for the Stewart-Gough fine stage" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
-    <Unit name="1"><BaseUnit/></Unit>
-    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
-    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
-    <Unit name="N.m.s/rad"><BaseUnit kg="1" m="2" s="-1" rad="-1"/></Unit>
-    <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
-    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
-    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
-    <Unit name="kg"><BaseUnit kg="1"/></Unit>
-    <Unit name="m"><BaseUnit m="1"/></Unit>
-    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
-    <Unit name="rad"><BaseUnit rad="1"/></Unit>
-    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
-    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Debug information, when debug logging is on"/>
@@ -24,457 +50,347 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.005"/>
   <ModelVariables>
-    <!-- index 1 -->
     <ScalarVariable name="x_A" valueReference="0" description="printing unit centre of mass x (global frame)" causality="input" variability="continuous">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 2 -->
     <ScalarVariable name="y_A" valueReference="1" description="printing unit centre of mass y" causality="input" variability="continuous">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 3 -->
     <ScalarVariable name="z_A" valueReference="2" description="printing unit centre of mass z" causality="input" variability="continuous">
-      <Real start="1.5" unit="m"/>
+      <Real unit="m" start="1.5"/>
     </ScalarVariable>
-    <!-- index 4 -->
     <ScalarVariable name="phi_A" valueReference="3" description="printing unit angle phi, Q_A = Qz(psi) Qx(phi) Qy(theta) (3-5)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 5 -->
     <ScalarVariable name="theta_A" valueReference="4" description="printing unit angle theta" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 6 -->
     <ScalarVariable name="psi_A" valueReference="5" description="printing unit angle psi" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 7 -->
     <ScalarVariable name="phi_m_1" valueReference="6" description="drum 1 angle, l_1 = l_0 - r_m phi_m_1 (feed-forward 5-76)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 8 -->
     <ScalarVariable name="phi_m_2" valueReference="7" description="drum 2 angle, l_2 = l_0 - r_m phi_m_2 (feed-forward 5-76)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 9 -->
     <ScalarVariable name="phi_m_3" valueReference="8" description="drum 3 angle, l_3 = l_0 - r_m phi_m_3 (feed-forward 5-76)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 10 -->
     <ScalarVariable name="phi_m_4" valueReference="9" description="drum 4 angle, l_4 = l_0 - r_m phi_m_4 (feed-forward 5-76)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 11 -->
     <ScalarVariable name="omega_m_1" valueReference="10" description="drum 1 rate (predicts the drum angle for the feed-forward)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 12 -->
     <ScalarVariable name="omega_m_2" valueReference="11" description="drum 2 rate (predicts the drum angle for the feed-forward)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 13 -->
     <ScalarVariable name="omega_m_3" valueReference="12" description="drum 3 rate (predicts the drum angle for the feed-forward)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 14 -->
     <ScalarVariable name="omega_m_4" valueReference="13" description="drum 4 rate (predicts the drum angle for the feed-forward)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 15 -->
     <ScalarVariable name="tension_1" valueReference="14" description="cable 1 tension at the drum, a load cell (identifies anchor 1; 0 if unconnected)" causality="input" variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 16 -->
     <ScalarVariable name="tension_2" valueReference="15" description="cable 2 tension at the drum, a load cell (identifies anchor 2; 0 if unconnected)" causality="input" variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 17 -->
     <ScalarVariable name="tension_3" valueReference="16" description="cable 3 tension at the drum, a load cell (identifies anchor 3; 0 if unconnected)" causality="input" variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 18 -->
     <ScalarVariable name="tension_4" valueReference="17" description="cable 4 tension at the drum, a load cell (identifies anchor 4; 0 if unconnected)" causality="input" variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 19 -->
     <ScalarVariable name="F_wind_x" valueReference="18" description="measured wind force x on the unit (feed-forward; 0 if unconnected)" causality="input" variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 20 -->
     <ScalarVariable name="F_wind_y" valueReference="19" description="measured wind force y on the unit (feed-forward; 0 if unconnected)" causality="input" variability="continuous">
-      <Real start="0.0" unit="N"/>
+      <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- index 21 -->
     <ScalarVariable name="x_B" valueReference="20" description="plate B centre x (global frame): the nozzle" causality="input" variability="continuous">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 22 -->
     <ScalarVariable name="y_B" valueReference="21" description="plate B centre y" causality="input" variability="continuous">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 23 -->
     <ScalarVariable name="z_B" valueReference="22" description="plate B centre z" causality="input" variability="continuous">
-      <Real start="0.56" unit="m"/>
+      <Real unit="m" start="0.56"/>
     </ScalarVariable>
-    <!-- index 24 -->
     <ScalarVariable name="alpha_B" valueReference="23" description="plate B angle about X_B, Q_B = Qz(zeta) Qy(beta) Qx(alpha) (3-41)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 25 -->
     <ScalarVariable name="beta_B" valueReference="24" description="plate B angle about Y_B" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 26 -->
     <ScalarVariable name="zeta_B" valueReference="25" description="plate B angle about Z_B" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 27 -->
     <ScalarVariable name="vx_B" valueReference="26" description="plate B velocity x" causality="input" variability="continuous">
-      <Real start="0.0" unit="m/s"/>
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 28 -->
     <ScalarVariable name="vy_B" valueReference="27" description="plate B velocity y" causality="input" variability="continuous">
-      <Real start="0.0" unit="m/s"/>
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 29 -->
     <ScalarVariable name="vz_B" valueReference="28" description="plate B velocity z" causality="input" variability="continuous">
-      <Real start="0.0" unit="m/s"/>
+      <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 30 -->
     <ScalarVariable name="dalpha_B" valueReference="29" description="rate of alpha_B" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 31 -->
     <ScalarVariable name="dbeta_B" valueReference="30" description="rate of beta_B" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 32 -->
     <ScalarVariable name="dzeta_B" valueReference="31" description="rate of zeta_B" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad/s"/>
+      <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <!-- index 33 -->
     <ScalarVariable name="tau_1" valueReference="32" description="drum 1 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 34 -->
     <ScalarVariable name="tau_2" valueReference="33" description="drum 2 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 35 -->
     <ScalarVariable name="tau_3" valueReference="34" description="drum 3 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 36 -->
     <ScalarVariable name="tau_4" valueReference="35" description="drum 4 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 37 -->
     <ScalarVariable name="f_1" valueReference="36" description="leg 1 force command (7-2), positive extends it" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 38 -->
     <ScalarVariable name="f_2" valueReference="37" description="leg 2 force command (7-2), positive extends it" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 39 -->
     <ScalarVariable name="f_3" valueReference="38" description="leg 3 force command (7-2), positive extends it" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 40 -->
     <ScalarVariable name="f_4" valueReference="39" description="leg 4 force command (7-2), positive extends it" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 41 -->
     <ScalarVariable name="f_5" valueReference="40" description="leg 5 force command (7-2), positive extends it" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 42 -->
     <ScalarVariable name="f_6" valueReference="41" description="leg 6 force command (7-2), positive extends it" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- index 43 -->
     <ScalarVariable name="x_ref" valueReference="42" description="reference track x (4-6)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 44 -->
     <ScalarVariable name="y_ref" valueReference="43" description="reference track y (4-6)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 45 -->
     <ScalarVariable name="e_A" valueReference="44" description="coarse error norm |(x_A - x_ref, y_A - y_ref)|" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 46 -->
     <ScalarVariable name="e_B" valueReference="45" description="nozzle error norm |(x_B - x_ref, y_B - y_ref)|" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 47 -->
     <ScalarVariable name="tau_pre_1" valueReference="46" description="drum 1 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 48 -->
     <ScalarVariable name="tau_pre_2" valueReference="47" description="drum 2 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 49 -->
     <ScalarVariable name="tau_pre_3" valueReference="48" description="drum 3 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 50 -->
     <ScalarVariable name="tau_pre_4" valueReference="49" description="drum 4 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 51 -->
     <ScalarVariable name="tau_ff_1" valueReference="50" description="drum 1 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 52 -->
     <ScalarVariable name="tau_ff_2" valueReference="51" description="drum 2 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 53 -->
     <ScalarVariable name="tau_ff_3" valueReference="52" description="drum 3 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 54 -->
     <ScalarVariable name="tau_ff_4" valueReference="53" description="drum 4 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 55 -->
     <ScalarVariable name="tau_pi_1" valueReference="54" description="drum 1 torque: the PI (5-1) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 56 -->
     <ScalarVariable name="tau_pi_2" valueReference="55" description="drum 2 torque: the PI (5-1) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 57 -->
     <ScalarVariable name="tau_pi_3" valueReference="56" description="drum 3 torque: the PI (5-1) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 58 -->
     <ScalarVariable name="tau_pi_4" valueReference="57" description="drum 4 torque: the PI (5-1) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 59 -->
     <ScalarVariable name="tau_hinf_1" valueReference="58" description="drum 1 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 60 -->
     <ScalarVariable name="tau_hinf_2" valueReference="59" description="drum 2 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 61 -->
     <ScalarVariable name="tau_hinf_3" valueReference="60" description="drum 3 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 62 -->
     <ScalarVariable name="tau_hinf_4" valueReference="61" description="drum 4 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <!-- index 63 -->
     <ScalarVariable name="anchor_dx_hat_1" valueReference="62" description="identified offset x of anchor 1 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 64 -->
     <ScalarVariable name="anchor_dy_hat_1" valueReference="63" description="identified offset y of anchor 1 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 65 -->
     <ScalarVariable name="anchor_dx_hat_2" valueReference="64" description="identified offset x of anchor 2 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 66 -->
     <ScalarVariable name="anchor_dy_hat_2" valueReference="65" description="identified offset y of anchor 2 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 67 -->
     <ScalarVariable name="anchor_dx_hat_3" valueReference="66" description="identified offset x of anchor 3 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 68 -->
     <ScalarVariable name="anchor_dy_hat_3" valueReference="67" description="identified offset y of anchor 3 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 69 -->
     <ScalarVariable name="anchor_dx_hat_4" valueReference="68" description="identified offset x of anchor 4 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 70 -->
     <ScalarVariable name="anchor_dy_hat_4" valueReference="69" description="identified offset y of anchor 4 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 71 -->
     <ScalarVariable name="trajectory" valueReference="70" description="reference track (4-6): spiral, circle, square or full_story" causality="parameter" variability="fixed">
       <String start="spiral"/>
     </ScalarVariable>
-    <!-- index 72 -->
     <ScalarVariable name="speed" valueReference="71" description="printing speed along the track" causality="parameter" variability="fixed">
-      <Real start="0.1" unit="m/s" min="0.05" max="0.5"/>
+      <Real unit="m/s" min="0.05" max="0.5" start="0.1"/>
     </ScalarVariable>
-    <!-- index 73 -->
     <ScalarVariable name="hinf_design" valueReference="72" description="H-infinity controller (with enable_hinf): nominal (resources/hinf.json, thesis 5-4-9), robust (resources/hinf_robust.json, 5-4-10), or a .json controller file of your own (absolute, or relative to the resources folder; format in fmu-controller/src/hinf)" causality="parameter" variability="fixed">
       <String start="nominal"/>
     </ScalarVariable>
-    <!-- index 74 -->
     <ScalarVariable name="enable_hinf" valueReference="73" description="H-infinity term (the controller hinf_design names)" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- index 75 -->
     <ScalarVariable name="enable_ff" valueReference="74" description="feed-forward term (5-76)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 76 -->
     <ScalarVariable name="enable_pi" valueReference="75" description="coarse PI term (5-1)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 77 -->
     <ScalarVariable name="enable_fine" valueReference="76" description="fine-stage PI (7-2); off: zero leg forces" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 78 -->
-    <ScalarVariable name="enable_fine_ff" valueReference="77" description="fine-stage feed-forward of the plate&apos;s weight and acceleration (with enable_fine)" causality="parameter" variability="fixed">
+    <ScalarVariable name="enable_fine_ff" valueReference="77" description="fine-stage feed-forward of the plate's weight and acceleration (with enable_fine)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 79 -->
     <ScalarVariable name="kp_A" valueReference="78" description="coarse K_P (6-1) [N m per m of error]" causality="parameter" variability="fixed">
-      <Real start="500.0" unit="N"/>
+      <Real unit="N" start="500.0"/>
     </ScalarVariable>
-    <!-- index 80 -->
     <ScalarVariable name="ki_A" valueReference="79" description="coarse K_I (6-1) [N m per m s of error]" causality="parameter" variability="fixed">
-      <Real start="2000.0" unit="1"/>
+      <Real unit="1" start="2000.0"/>
     </ScalarVariable>
-    <!-- index 81 -->
     <ScalarVariable name="integral_max_A" valueReference="80" description="anti-windup bound of |K_I int e| per axis" causality="parameter" variability="fixed">
-      <Real start="1000.0" unit="N.m"/>
+      <Real unit="N.m" start="1000.0"/>
     </ScalarVariable>
-    <!-- index 82 -->
     <ScalarVariable name="tau_pre_min" valueReference="81" description="least drum torque of the pre-tension (20 kN of tension)" causality="parameter" variability="fixed">
-      <Real start="2000.0" unit="N.m"/>
+      <Real unit="N.m" start="2000.0"/>
     </ScalarVariable>
-    <!-- index 83 -->
     <ScalarVariable name="tau_min" valueReference="82" description="lower limit of every torque command (no pushing cables)" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="N.m"/>
+      <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 84 -->
     <ScalarVariable name="tau_max" valueReference="83" description="upper limit of every torque command" causality="parameter" variability="fixed">
-      <Real start="20000.0" unit="N.m"/>
+      <Real unit="N.m" start="20000.0"/>
     </ScalarVariable>
-    <!-- index 85 -->
     <ScalarVariable name="ff_lookahead" valueReference="84" description="feed-forward stiffness term at the drum angles predicted this far ahead (0: literal 5-76)" causality="parameter" variability="fixed">
-      <Real start="0.005" unit="s"/>
+      <Real unit="s" start="0.005"/>
     </ScalarVariable>
-    <!-- index 86 -->
-    <ScalarVariable name="ff_stiffness_gain" valueReference="85" description="gain of the feed-forward&apos;s stiffness term (5-76), 0..1 (0: reference drum angles)" causality="parameter" variability="fixed">
-      <Real start="0.25" unit="1" min="0.0" max="1.0"/>
+    <ScalarVariable name="ff_stiffness_gain" valueReference="85" description="gain of the feed-forward's stiffness term (5-76), 0..1 (0: reference drum angles)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" max="1.0" start="0.25"/>
     </ScalarVariable>
-    <!-- index 87 -->
     <ScalarVariable name="kp_B_x" valueReference="86" description="fine K_P for x (8-1)" causality="parameter" variability="fixed">
-      <Real start="3500.0" unit="N/m"/>
+      <Real unit="N/m" start="3500.0"/>
     </ScalarVariable>
-    <!-- index 88 -->
     <ScalarVariable name="kp_B_y" valueReference="87" description="fine K_P for y (8-1)" causality="parameter" variability="fixed">
-      <Real start="3500.0" unit="N/m"/>
+      <Real unit="N/m" start="3500.0"/>
     </ScalarVariable>
-    <!-- index 89 -->
     <ScalarVariable name="kp_B_z" valueReference="88" description="fine K_P for z (8-1)" causality="parameter" variability="fixed">
-      <Real start="2500.0" unit="N/m"/>
+      <Real unit="N/m" start="2500.0"/>
     </ScalarVariable>
-    <!-- index 90 -->
     <ScalarVariable name="kp_B_alpha" valueReference="89" description="fine K_P for alpha (8-1)" causality="parameter" variability="fixed">
-      <Real start="2500.0" unit="N.m/rad"/>
+      <Real unit="N.m/rad" start="2500.0"/>
     </ScalarVariable>
-    <!-- index 91 -->
     <ScalarVariable name="kp_B_beta" valueReference="90" description="fine K_P for beta (8-1)" causality="parameter" variability="fixed">
-      <Real start="2500.0" unit="N.m/rad"/>
+      <Real unit="N.m/rad" start="2500.0"/>
     </ScalarVariable>
-    <!-- index 92 -->
     <ScalarVariable name="kp_B_zeta" valueReference="91" description="fine K_P for zeta (8-1)" causality="parameter" variability="fixed">
-      <Real start="1500.0" unit="N.m/rad"/>
+      <Real unit="N.m/rad" start="1500.0"/>
     </ScalarVariable>
-    <!-- index 93 -->
     <ScalarVariable name="ki_B_x" valueReference="92" description="fine K_I for x (8-1) [N per m s]" causality="parameter" variability="fixed">
-      <Real start="2500.0" unit="1"/>
+      <Real unit="1" start="2500.0"/>
     </ScalarVariable>
-    <!-- index 94 -->
     <ScalarVariable name="ki_B_y" valueReference="93" description="fine K_I for y (8-1) [N per m s]" causality="parameter" variability="fixed">
-      <Real start="2500.0" unit="1"/>
+      <Real unit="1" start="2500.0"/>
     </ScalarVariable>
-    <!-- index 95 -->
     <ScalarVariable name="ki_B_z" valueReference="94" description="fine K_I for z (8-1) [N per m s]" causality="parameter" variability="fixed">
-      <Real start="1500.0" unit="1"/>
+      <Real unit="1" start="1500.0"/>
     </ScalarVariable>
-    <!-- index 96 -->
     <ScalarVariable name="ki_B_alpha" valueReference="95" description="fine K_I for alpha (8-1) [N m per rad s]" causality="parameter" variability="fixed">
-      <Real start="1500.0" unit="1"/>
+      <Real unit="1" start="1500.0"/>
     </ScalarVariable>
-    <!-- index 97 -->
     <ScalarVariable name="ki_B_beta" valueReference="96" description="fine K_I for beta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
-      <Real start="1500.0" unit="1"/>
+      <Real unit="1" start="1500.0"/>
     </ScalarVariable>
-    <!-- index 98 -->
     <ScalarVariable name="ki_B_zeta" valueReference="97" description="fine K_I for zeta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
-      <Real start="1500.0" unit="1"/>
+      <Real unit="1" start="1500.0"/>
     </ScalarVariable>
-    <!-- index 99 -->
-    <ScalarVariable name="kd_B_x" valueReference="98" description="fine K_D for x (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
-      <Real start="200.0" unit="N.s/m"/>
+    <ScalarVariable name="kd_B_x" valueReference="98" description="fine K_D for x (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="200.0"/>
     </ScalarVariable>
-    <!-- index 100 -->
-    <ScalarVariable name="kd_B_y" valueReference="99" description="fine K_D for y (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
-      <Real start="200.0" unit="N.s/m"/>
+    <ScalarVariable name="kd_B_y" valueReference="99" description="fine K_D for y (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="200.0"/>
     </ScalarVariable>
-    <!-- index 101 -->
-    <ScalarVariable name="kd_B_z" valueReference="100" description="fine K_D for z (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
-      <Real start="200.0" unit="N.s/m"/>
+    <ScalarVariable name="kd_B_z" valueReference="100" description="fine K_D for z (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="200.0"/>
     </ScalarVariable>
-    <!-- index 102 -->
-    <ScalarVariable name="kd_B_alpha" valueReference="101" description="fine K_D for alpha (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
-      <Real start="1000.0" unit="N.m.s/rad"/>
+    <ScalarVariable name="kd_B_alpha" valueReference="101" description="fine K_D for alpha (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="1000.0"/>
     </ScalarVariable>
-    <!-- index 103 -->
-    <ScalarVariable name="kd_B_beta" valueReference="102" description="fine K_D for beta (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
-      <Real start="1000.0" unit="N.m.s/rad"/>
+    <ScalarVariable name="kd_B_beta" valueReference="102" description="fine K_D for beta (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="1000.0"/>
     </ScalarVariable>
-    <!-- index 104 -->
-    <ScalarVariable name="kd_B_zeta" valueReference="103" description="fine K_D for zeta (0: the thesis&apos;s PI 7-2)" causality="parameter" variability="fixed">
-      <Real start="600.0" unit="N.m.s/rad"/>
+    <ScalarVariable name="kd_B_zeta" valueReference="103" description="fine K_D for zeta (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="600.0"/>
     </ScalarVariable>
-    <!-- index 105 -->
-    <ScalarVariable name="m_ff_B" valueReference="104" description="mass of the fine feed-forward: the plate and the legs&apos; moving parts" causality="parameter" variability="fixed">
-      <Real start="5.8" unit="kg"/>
+    <ScalarVariable name="m_ff_B" valueReference="104" description="mass of the fine feed-forward: the plate and the legs' moving parts" causality="parameter" variability="fixed">
+      <Real unit="kg" start="5.8"/>
     </ScalarVariable>
-    <!-- index 106 -->
     <ScalarVariable name="integral_max_B" valueReference="105" description="anti-windup bound of |K_I int e| per plate coordinate [N or N m]" causality="parameter" variability="fixed">
-      <Real start="500.0" unit="1"/>
+      <Real unit="1" start="500.0"/>
     </ScalarVariable>
-    <!-- index 107 -->
     <ScalarVariable name="z_B_ref" valueReference="106" description="nozzle height the fine stage holds (plate B centre)" causality="parameter" variability="fixed">
-      <Real start="0.56" unit="m"/>
+      <Real unit="m" start="0.56"/>
     </ScalarVariable>
-    <!-- index 108 -->
-    <ScalarVariable name="fine_pi_sampled" valueReference="107" description="fine PI (7-2) integrates the error its last leg forces were computed from: no one-step lag under a Gauss-Seidel master (the orchestrator&apos;s default), which sets the plants&apos; outputs at t + h before the controller&apos;s do_step(t); false: the error of do_step&apos;s inputs, as before (right under a Jacobi master such as libcosim&apos;s)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fine_pi_sampled" valueReference="107" description="fine PI (7-2) integrates the error its last leg forces were computed from: no one-step lag under a Gauss-Seidel master (the orchestrator's default), which sets the plants' outputs at t + h before the controller's do_step(t); false: the error of do_step's inputs, as before (right under a Jacobi master such as libcosim's)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 109 -->
-    <ScalarVariable name="f_p_ff_B" valueReference="108" description="leg damping whose pull by the base&apos;s motion the fine feed-forward cancels (0: none; 50, the plant&apos;s f_p: all of it)" causality="parameter" variability="fixed">
-      <Real start="0.0" unit="N.s/m"/>
+    <ScalarVariable name="f_p_ff_B" valueReference="108" description="leg damping whose pull by the base's motion the fine feed-forward cancels (0: none; 50, the plant's f_p: all of it)" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 110 -->
-    <ScalarVariable name="fine_ff_dynamics" valueReference="109" description="fine feed-forward (with enable_fine_ff) from the fine plant&apos;s inverse dynamics (3-65) along the reference (false: m_ff_B (a_ref, g) of the plate&apos;s weight and acceleration)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fine_ff_dynamics" valueReference="109" description="fine feed-forward (with enable_fine_ff) from the fine plant's inverse dynamics (3-65) along the reference (false: m_ff_B (a_ref, g) of the plate's weight and acceleration)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 111 -->
-    <ScalarVariable name="identify_anchors" valueReference="110" description="identify the anchor positions online from the drums (their torques and angles) and the measured pose, and run pre-tension, feed-forward and PI on the identified geometry (false: the nominal anchors, as the thesis&apos;s controller)" causality="parameter" variability="fixed">
+    <ScalarVariable name="identify_anchors" valueReference="110" description="identify the anchor positions online from the drums (their torques and angles) and the measured pose, and run pre-tension, feed-forward and PI on the identified geometry (false: the nominal anchors, as the thesis's controller)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- index 112 -->
-    <ScalarVariable name="anchor_prior_sd" valueReference="111" description="standard deviation per axis of the anchors&apos; misalignment the identification starts from (the set-up&apos;s tolerance)" causality="parameter" variability="fixed">
-      <Real start="0.5" unit="m"/>
+    <ScalarVariable name="anchor_prior_sd" valueReference="111" description="standard deviation per axis of the anchors' misalignment the identification starts from (the set-up's tolerance)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.5"/>
     </ScalarVariable>
-    <!-- index 113 -->
-    <ScalarVariable name="ff_yaw_filter" valueReference="112" description="feed-forward stiffness term spans the cables at the unit&apos;s measured yaw low-pass filtered with this time constant (0: at a level unit, as 5-76)" causality="parameter" variability="fixed">
-      <Real start="1.0" unit="s"/>
+    <ScalarVariable name="ff_yaw_filter" valueReference="112" description="feed-forward stiffness term spans the cables at the unit's measured yaw low-pass filtered with this time constant (0: at a level unit, as 5-76)" causality="parameter" variability="fixed">
+      <Real unit="s" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="track_duration" valueReference="113" description="duration of the reference track at the set speed" causality="calculatedParameter" variability="fixed">
+      <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -557,6 +473,7 @@
       <Unknown index="68"/>
       <Unknown index="69"/>
       <Unknown index="70"/>
+      <Unknown index="114"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,17 +1,37 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FineStage" guid="{60084f5c-7690-0212-d227-c7e05cfeffdd}" description="Fine stage of the dual-stage 3D concrete printer: a six-legged Stewart-Gough platform under the printing unit, force-controlled legs, plate B carries the nozzle" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FineStage" guid="{0f041d71-68d3-cc4a-5ca3-0f3ce64eeb8b}" description="Fine stage of the dual-stage 3D concrete printer: a six-legged Stewart-Gough platform under the printing unit, force-controlled legs, plate B carries the nozzle" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FineStage" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
-    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
-    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
-    <Unit name="kg"><BaseUnit kg="1"/></Unit>
-    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
-    <Unit name="m"><BaseUnit m="1"/></Unit>
-    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
-    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
-    <Unit name="rad"><BaseUnit rad="1"/></Unit>
-    <Unit name="rad/s"><BaseUnit s="-1" rad="1"/></Unit>
-    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Debug information, when debug logging is on"/>
@@ -21,233 +41,176 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.005"/>
   <ModelVariables>
-    <!-- index 1 -->
     <ScalarVariable name="x_A" valueReference="0" description="printing unit centre of mass x (global frame)" causality="input" variability="continuous">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 2 -->
     <ScalarVariable name="y_A" valueReference="1" description="printing unit centre of mass y" causality="input" variability="continuous">
-      <Real start="0.0" unit="m"/>
+      <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <!-- index 3 -->
     <ScalarVariable name="z_A" valueReference="2" description="printing unit centre of mass z" causality="input" variability="continuous">
-      <Real start="1.5" unit="m"/>
+      <Real unit="m" start="1.5"/>
     </ScalarVariable>
-    <!-- index 4 -->
     <ScalarVariable name="phi_A" valueReference="3" description="printing unit angle phi, Q_A = Qz(psi) Qx(phi) Qy(theta) (3-5)" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 5 -->
     <ScalarVariable name="theta_A" valueReference="4" description="printing unit angle theta" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 6 -->
     <ScalarVariable name="psi_A" valueReference="5" description="printing unit angle psi" causality="input" variability="continuous">
-      <Real start="0.0" unit="rad"/>
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <!-- index 7 -->
     <ScalarVariable name="f_1" valueReference="6" description="force of leg 1, positive extends it; starts at the force that holds the plate at its nominal pose under the default base" causality="input" variability="continuous">
-      <Real start="-20.399866657470447" unit="N"/>
+      <Real unit="N" start="-20.399866657470447"/>
     </ScalarVariable>
-    <!-- index 8 -->
     <ScalarVariable name="f_2" valueReference="7" description="force of leg 2, positive extends it; starts at the force that holds the plate at its nominal pose under the default base" causality="input" variability="continuous">
-      <Real start="-20.399866657470447" unit="N"/>
+      <Real unit="N" start="-20.399866657470447"/>
     </ScalarVariable>
-    <!-- index 9 -->
     <ScalarVariable name="f_3" valueReference="8" description="force of leg 3, positive extends it; starts at the force that holds the plate at its nominal pose under the default base" causality="input" variability="continuous">
-      <Real start="-20.39986665747045" unit="N"/>
+      <Real unit="N" start="-20.39986665747045"/>
     </ScalarVariable>
-    <!-- index 10 -->
     <ScalarVariable name="f_4" valueReference="9" description="force of leg 4, positive extends it; starts at the force that holds the plate at its nominal pose under the default base" causality="input" variability="continuous">
-      <Real start="-20.399866657470454" unit="N"/>
+      <Real unit="N" start="-20.399866657470454"/>
     </ScalarVariable>
-    <!-- index 11 -->
     <ScalarVariable name="f_5" valueReference="10" description="force of leg 5, positive extends it; starts at the force that holds the plate at its nominal pose under the default base" causality="input" variability="continuous">
-      <Real start="-20.399866657470447" unit="N"/>
+      <Real unit="N" start="-20.399866657470447"/>
     </ScalarVariable>
-    <!-- index 12 -->
     <ScalarVariable name="f_6" valueReference="11" description="force of leg 6, positive extends it; starts at the force that holds the plate at its nominal pose under the default base" causality="input" variability="continuous">
-      <Real start="-20.39986665747045" unit="N"/>
+      <Real unit="N" start="-20.39986665747045"/>
     </ScalarVariable>
-    <!-- index 13 -->
     <ScalarVariable name="x_B" valueReference="12" description="plate B centre x (global frame): the nozzle" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 14 -->
     <ScalarVariable name="y_B" valueReference="13" description="plate B centre y" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 15 -->
     <ScalarVariable name="z_B" valueReference="14" description="plate B centre z" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 16 -->
     <ScalarVariable name="alpha_B" valueReference="15" description="plate B angle about X_B, Q_B = Qz(zeta) Qy(beta) Qx(alpha) (3-41)" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 17 -->
     <ScalarVariable name="beta_B" valueReference="16" description="plate B angle about Y_B" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 18 -->
     <ScalarVariable name="zeta_B" valueReference="17" description="plate B angle about Z_B" causality="output" variability="continuous">
       <Real unit="rad"/>
     </ScalarVariable>
-    <!-- index 19 -->
     <ScalarVariable name="vx_B" valueReference="18" description="plate B velocity x" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 20 -->
     <ScalarVariable name="vy_B" valueReference="19" description="plate B velocity y" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 21 -->
     <ScalarVariable name="vz_B" valueReference="20" description="plate B velocity z" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 22 -->
     <ScalarVariable name="dalpha_B" valueReference="21" description="rate of alpha_B" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 23 -->
     <ScalarVariable name="dbeta_B" valueReference="22" description="rate of beta_B" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 24 -->
     <ScalarVariable name="dzeta_B" valueReference="23" description="rate of zeta_B" causality="output" variability="continuous">
       <Real unit="rad/s"/>
     </ScalarVariable>
-    <!-- index 25 -->
     <ScalarVariable name="leg_length_1" valueReference="24" description="length of leg 1, |A_i - B_i| (3-48)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 26 -->
     <ScalarVariable name="leg_length_2" valueReference="25" description="length of leg 2, |A_i - B_i| (3-48)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 27 -->
     <ScalarVariable name="leg_length_3" valueReference="26" description="length of leg 3, |A_i - B_i| (3-48)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 28 -->
     <ScalarVariable name="leg_length_4" valueReference="27" description="length of leg 4, |A_i - B_i| (3-48)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 29 -->
     <ScalarVariable name="leg_length_5" valueReference="28" description="length of leg 5, |A_i - B_i| (3-48)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 30 -->
     <ScalarVariable name="leg_length_6" valueReference="29" description="length of leg 6, |A_i - B_i| (3-48)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- index 31 -->
     <ScalarVariable name="leg_velocity_1" valueReference="30" description="extension rate of leg 1, u . (dA/dt - dB/dt)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 32 -->
     <ScalarVariable name="leg_velocity_2" valueReference="31" description="extension rate of leg 2, u . (dA/dt - dB/dt)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 33 -->
     <ScalarVariable name="leg_velocity_3" valueReference="32" description="extension rate of leg 3, u . (dA/dt - dB/dt)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 34 -->
     <ScalarVariable name="leg_velocity_4" valueReference="33" description="extension rate of leg 4, u . (dA/dt - dB/dt)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 35 -->
     <ScalarVariable name="leg_velocity_5" valueReference="34" description="extension rate of leg 5, u . (dA/dt - dB/dt)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 36 -->
     <ScalarVariable name="leg_velocity_6" valueReference="35" description="extension rate of leg 6, u . (dA/dt - dB/dt)" causality="output" variability="continuous">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <!-- index 37 -->
     <ScalarVariable name="stroke_exceeded" valueReference="36" description="a leg is outside [leg_length_min, leg_length_max] or the plate outside +-0.1 m / +-10 deg of its nominal pose" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <!-- index 38 -->
-    <ScalarVariable name="r_A" valueReference="37" description="base-plate radius (the printing unit&apos;s)" causality="parameter" variability="fixed">
-      <Real start="0.4" unit="m"/>
+    <ScalarVariable name="r_A" valueReference="37" description="base-plate radius (the printing unit's)" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.4"/>
     </ScalarVariable>
-    <!-- index 39 -->
     <ScalarVariable name="sigma_A" valueReference="38" description="angle between the two base points of a leg pair" causality="parameter" variability="fixed">
-      <Real start="1.0471975511965979" unit="rad"/>
+      <Real unit="rad" start="1.0471975511965979"/>
     </ScalarVariable>
-    <!-- index 40 -->
     <ScalarVariable name="h_A" valueReference="39" description="printing-unit height; the base plate is h_A/2 under its centre of mass" causality="parameter" variability="fixed">
-      <Real start="1.5" unit="m"/>
+      <Real unit="m" start="1.5"/>
     </ScalarVariable>
-    <!-- index 41 -->
     <ScalarVariable name="r_B" valueReference="40" description="moving-plate radius, smaller than r_A" causality="parameter" variability="fixed">
-      <Real start="0.12" unit="m"/>
+      <Real unit="m" start="0.12"/>
     </ScalarVariable>
-    <!-- index 42 -->
     <ScalarVariable name="sigma_B" valueReference="41" description="angle between the two plate points of a leg pair" causality="parameter" variability="fixed">
-      <Real start="0.3141592653589793" unit="rad"/>
+      <Real unit="rad" start="0.3141592653589793"/>
     </ScalarVariable>
-    <!-- index 43 -->
     <ScalarVariable name="h_B" valueReference="42" description="plate thickness; the legs attach to its upper face" causality="parameter" variability="fixed">
-      <Real start="0.02" unit="m"/>
+      <Real unit="m" start="0.02"/>
     </ScalarVariable>
-    <!-- index 44 -->
     <ScalarVariable name="h_AB" valueReference="43" description="vertical gap between base and plate attachment points at the nominal pose (7-3)" causality="parameter" variability="fixed">
-      <Real start="0.18" unit="m"/>
+      <Real unit="m" start="0.18"/>
     </ScalarVariable>
-    <!-- index 45 -->
     <ScalarVariable name="m_B" valueReference="44" description="plate mass" causality="parameter" variability="fixed">
-      <Real start="4.0" unit="kg"/>
+      <Real unit="kg" start="4.0"/>
     </ScalarVariable>
-    <!-- index 46 -->
     <ScalarVariable name="I_Bx" valueReference="45" description="plate inertia about X_B" causality="parameter" variability="fixed">
-      <Real start="1.0" unit="kg.m2"/>
+      <Real unit="kg.m2" start="1.0"/>
     </ScalarVariable>
-    <!-- index 47 -->
     <ScalarVariable name="I_By" valueReference="46" description="plate inertia about Y_B" causality="parameter" variability="fixed">
-      <Real start="1.0" unit="kg.m2"/>
+      <Real unit="kg.m2" start="1.0"/>
     </ScalarVariable>
-    <!-- index 48 -->
     <ScalarVariable name="I_Bz" valueReference="47" description="plate inertia about Z_B" causality="parameter" variability="fixed">
-      <Real start="1.0" unit="kg.m2"/>
+      <Real unit="kg.m2" start="1.0"/>
     </ScalarVariable>
-    <!-- index 49 -->
-    <ScalarVariable name="m_1" valueReference="48" description="mass of a leg&apos;s fixed part, at l_1/2 from the base point" causality="parameter" variability="fixed">
-      <Real start="0.7" unit="kg"/>
+    <ScalarVariable name="m_1" valueReference="48" description="mass of a leg's fixed part, at l_1/2 from the base point" causality="parameter" variability="fixed">
+      <Real unit="kg" start="0.7"/>
     </ScalarVariable>
-    <!-- index 50 -->
-    <ScalarVariable name="m_2" valueReference="49" description="mass of a leg&apos;s moving part, at l_2/2 from the plate point" causality="parameter" variability="fixed">
-      <Real start="0.3" unit="kg"/>
+    <ScalarVariable name="m_2" valueReference="49" description="mass of a leg's moving part, at l_2/2 from the plate point" causality="parameter" variability="fixed">
+      <Real unit="kg" start="0.3"/>
     </ScalarVariable>
-    <!-- index 51 -->
-    <ScalarVariable name="l_1" valueReference="50" description="length of a leg&apos;s fixed part" causality="parameter" variability="fixed">
-      <Real start="0.3" unit="m"/>
+    <ScalarVariable name="l_1" valueReference="50" description="length of a leg's fixed part" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.3"/>
     </ScalarVariable>
-    <!-- index 52 -->
-    <ScalarVariable name="l_2" valueReference="51" description="length of a leg&apos;s moving part" causality="parameter" variability="fixed">
-      <Real start="0.3" unit="m"/>
+    <ScalarVariable name="l_2" valueReference="51" description="length of a leg's moving part" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.3"/>
     </ScalarVariable>
-    <!-- index 53 -->
-    <ScalarVariable name="f_p" valueReference="52" description="leg damping on the leg&apos;s extension rate" causality="parameter" variability="fixed">
-      <Real start="50.0" unit="N.s/m"/>
+    <ScalarVariable name="f_p" valueReference="52" description="leg damping on the leg's extension rate" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="50.0"/>
     </ScalarVariable>
-    <!-- index 54 -->
     <ScalarVariable name="g" valueReference="53" description="gravity" causality="parameter" variability="fixed">
-      <Real start="9.81" unit="m/s2"/>
+      <Real unit="m/s2" start="9.81"/>
     </ScalarVariable>
-    <!-- index 55 -->
     <ScalarVariable name="leg_length_min" valueReference="54" description="shortest allowed leg" causality="parameter" variability="fixed">
-      <Real start="0.2" unit="m"/>
+      <Real unit="m" start="0.2"/>
     </ScalarVariable>
-    <!-- index 56 -->
     <ScalarVariable name="leg_length_max" valueReference="55" description="longest allowed leg" causality="parameter" variability="fixed">
-      <Real start="0.6" unit="m"/>
+      <Real unit="m" start="0.6"/>
     </ScalarVariable>
-    <!-- index 57 -->
     <ScalarVariable name="max_substep" valueReference="56" description="longest internal RK4 step" causality="parameter" variability="fixed">
-      <Real start="0.0025" unit="s"/>
+      <Real unit="s" start="0.0025"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

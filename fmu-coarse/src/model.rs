@@ -8,41 +8,26 @@
 //! event (on entering; a cable that is taut again re-arms its warning); the slack cable carries
 //! no force and the simulation goes on.
 
-use fmi_export::{BoolRef, Context, Declare, Model, ModelError, ModelInfo, RealRef, Values};
-use printer_physics::interface::{UNIT_POSE, UNIT_RATE};
+use fmi_export::{Context, Declare, Model, ModelError, ModelInfo, Values};
 use serde::{Deserialize, Serialize};
 
 use printer_physics::catenary;
 
 use crate::dynamics::{evaluate, Inputs, State, DEF, DRUM, N, VEL};
 use crate::integrate::{rk4, substeps};
-use crate::params::{Params, WindMode};
+use crate::params::{Params, ParamsRefs, WindMode};
 use crate::plant::Plant;
 use crate::setup::{setup, SetupError};
-use crate::vars::{declare_params, ParamRefs};
+use crate::vars::{self, Equilibrium, EquilibriumRefs, InputsRefs, Outputs, OutputsRefs};
 use crate::wind::{self, Turbulence};
 
 /// The coarse-stage plant model: variable handles and state.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct CoarseStage {
-    tau: [RealRef; 4],
-    wind_speed: RealRef,
-    wind_direction: RealRef,
-    pose: [RealRef; 6],
-    rate: [RealRef; 6],
-    phi_m: [RealRef; 4],
-    omega_m: [RealRef; 4],
-    tension: [RealRef; 4],
-    horizontal: [RealRef; 4],
-    sag: [RealRef; 4],
-    deflection: [RealRef; 4],
-    f_wind: [RealRef; 2],
-    wind_now: RealRef,
-    crane: RealRef,
-    slack: BoolRef,
-    tau_eq: [RealRef; 4],
-    tension_eq: [RealRef; 4],
-    params_ref: ParamRefs,
+    inputs: InputsRefs,
+    outputs: OutputsRefs,
+    equilibrium: EquilibriumRefs,
+    params: ParamsRefs,
     run: Option<Run>,
 }
 
@@ -59,10 +44,6 @@ struct Run {
     warned: [bool; 4],
 }
 
-fn four(d: &mut Declare, name: &str, unit: &'static str, desc: &str) -> [RealRef; 4] {
-    std::array::from_fn(|i| d.output_real(&format!("{name}_{}", i + 1), unit, desc))
-}
-
 impl CoarseStage {
     fn run(&self) -> Result<&Run, ModelError> {
         self.run
@@ -70,8 +51,8 @@ impl CoarseStage {
             .ok_or_else(|| ModelError::new("the coarse stage is not initialized"))
     }
 
-    /// Wind force at `time` for the current inputs (N).
-    fn wind_force(run: &mut Run, v: &Values, speed: RealRef, dir: RealRef, time: f64) -> [f64; 2] {
+    /// Wind force at `time` for the inputs `u` (N).
+    fn wind_force(run: &mut Run, u: &vars::Inputs, time: f64) -> [f64; 2] {
         match run.params.wind_mode {
             WindMode::Off => [0.0; 2],
             WindMode::Model => wind::force(
@@ -79,7 +60,7 @@ impl CoarseStage {
                 run.turbulence.speed(time),
                 run.params.wind_direction_mean,
             ),
-            WindMode::External => wind::force(run.plant.drag, v[speed], v[dir]),
+            WindMode::External => wind::force(run.plant.drag, u.wind_speed, u.wind_direction),
         }
     }
 }
@@ -95,111 +76,11 @@ impl Model for CoarseStage {
     };
 
     fn declare(d: &mut Declare) -> Self {
-        let tau = std::array::from_fn(|i| {
-            d.input_real(
-                &format!("tau_{}", i + 1),
-                "N.m",
-                2000.0,
-                "drum torque (3-6); positive winds cable in",
-            )
-        });
-        let wind_speed = d.input_real(
-            "wind_speed",
-            "m/s",
-            0.0,
-            "wind speed, used when wind_mode = external",
-        );
-        let wind_direction = d.input_real(
-            "wind_direction",
-            "rad",
-            0.0,
-            "wind direction from +Y (4-10), (4-11), used when wind_mode = external",
-        );
-        let pose = UNIT_POSE.map(|(n, u, desc)| d.output_real(n, u, desc));
-        let rate = UNIT_RATE.map(|(n, u, desc)| d.output_real(n, u, desc));
-        let phi_m = four(
-            d,
-            "phi_m",
-            "rad",
-            "drum angle; cable length l = l_0 - r_m phi_m",
-        );
-        let omega_m = four(d, "omega_m", "rad/s", "drum angular velocity");
-        let tension = four(
-            d,
-            "tension",
-            "N",
-            "cable tension at the drum, t_m of (3-6) (0 when slack)",
-        );
-        let horizontal = four(
-            d,
-            "H",
-            "N",
-            "horizontal cable tension of the catenary (3-13) (0 when slack)",
-        );
-        let sag = four(
-            d,
-            "sag",
-            "m",
-            "mid-span sag of the cable below its chord (3-9)",
-        );
-        let deflection = four(
-            d,
-            "deflection",
-            "m",
-            "support deflection of the anchor along its cable, towards the unit (0 when off)",
-        );
-        let f_wind = [
-            d.output_real("F_wind_x", "N", "wind force x at the centre of mass (4-10)"),
-            d.output_real("F_wind_y", "N", "wind force y at the centre of mass (4-11)"),
-        ];
-        for f in f_wind {
-            d.depends(f, &[&wind_speed, &wind_direction]);
-        }
-        let wind_now = d.output_real(
-            "wind_speed_actual",
-            "m/s",
-            "wind speed acting on the unit (model, input or 0)",
-        );
-        d.depends(wind_now, &[&wind_speed]);
-        let crane = d.output_real("crane_tension", "N", "crane cable tension");
-        let slack = d.output_bool(
-            "slack",
-            "a cable was slack during the last step (it then carries no force)",
-        );
-        let tau_eq = std::array::from_fn(|i| {
-            d.calculated_parameter_real(
-                &format!("tau_eq_{}", i + 1),
-                "N.m",
-                "drum torque of the start equilibrium (holds the unit at rest)",
-            )
-        });
-        let tension_eq = std::array::from_fn(|i| {
-            d.calculated_parameter_real(
-                &format!("tension_eq_{}", i + 1),
-                "N",
-                "cable tension of the start equilibrium",
-            )
-        });
-        let params_ref = declare_params(d);
         CoarseStage {
-            tau,
-            wind_speed,
-            wind_direction,
-            pose,
-            rate,
-            phi_m,
-            omega_m,
-            tension,
-            horizontal,
-            sag,
-            deflection,
-            f_wind,
-            wind_now,
-            crane,
-            slack,
-            tau_eq,
-            tension_eq,
-            params_ref,
+            inputs: d.group::<vars::Inputs>(),
+            outputs: d.group::<Outputs>(),
+            equilibrium: d.group::<Equilibrium>(),
+            params: d.group::<Params>(),
             run: None,
         }
     }
@@ -211,16 +92,17 @@ impl Model for CoarseStage {
         _cx: &mut Context,
     ) -> Result<(), ModelError> {
         self.run = None;
-        let params = self.params_ref.read(v).map_err(ModelError::new)?;
+        let params = v.read(&self.params)?;
         let s = setup(&params).map_err(|e| match e {
             // "parameter r_m = 0: must be positive and finite"
             SetupError::Param(p) => ModelError::new(p),
             other => ModelError::new(other),
         })?;
-        for i in 0..4 {
-            v[self.tau_eq[i]] = s.equilibrium.tau[i];
-            v[self.tension_eq[i]] = s.equilibrium.tension[i];
-        }
+        let equilibrium = Equilibrium {
+            tau_eq: s.equilibrium.tau,
+            tension_eq: s.equilibrium.tension,
+        };
+        v.write(&self.equilibrium, &equilibrium);
         let turbulence = Turbulence::new(
             params.wind_seed,
             params.wind_mean,
@@ -240,13 +122,13 @@ impl Model for CoarseStage {
     }
 
     fn outputs(&mut self, time: f64, v: &mut Values, _cx: &mut Context) -> Result<(), ModelError> {
-        let (speed, dir) = (self.wind_speed, self.wind_direction);
+        let u = v.read(&self.inputs)?;
         let run = self
             .run
             .as_mut()
             .ok_or_else(|| ModelError::new("the coarse stage is not initialized"))?;
         let x = State::from(run.state);
-        let wind = Self::wind_force(run, v, speed, dir, time);
+        let wind = Self::wind_force(run, &u, time);
         let ev = evaluate(
             &run.plant,
             &x,
@@ -255,35 +137,34 @@ impl Model for CoarseStage {
                 wind,
             },
         );
-        for j in 0..6 {
-            v[self.pose[j]] = x[j];
-            v[self.rate[j]] = x[VEL + j];
-        }
         let cable = run.plant.cable();
-        let mut slack = false;
+        let mut out = Outputs {
+            pose: std::array::from_fn(|j| x[j]),
+            rate: std::array::from_fn(|j| x[VEL + j]),
+            f_wind: wind,
+            wind_now: match run.params.wind_mode {
+                WindMode::Off => 0.0,
+                WindMode::Model => run.turbulence.speed(time),
+                WindMode::External => u.wind_speed,
+            },
+            crane: ev.crane.tension,
+            ..Outputs::default()
+        };
         for i in 0..4 {
             let c = &ev.cables[i];
-            v[self.phi_m[i]] = x[DRUM + i];
-            v[self.omega_m[i]] = x[VEL + DRUM + i];
-            v[self.tension[i]] = c.t;
-            v[self.horizontal[i]] = c.h;
-            v[self.sag[i]] = if c.slack {
+            out.phi_m[i] = x[DRUM + i];
+            out.omega_m[i] = x[VEL + DRUM + i];
+            out.tension[i] = c.t;
+            out.horizontal[i] = c.h;
+            out.sag[i] = if c.slack {
                 0.0
             } else {
                 catenary::sag(c.h, c.length, &cable)
             };
-            v[self.deflection[i]] = x[DEF + i];
-            slack |= c.slack || run.slack_seen[i];
+            out.deflection[i] = x[DEF + i];
+            out.slack |= c.slack || run.slack_seen[i];
         }
-        v[self.f_wind[0]] = wind[0];
-        v[self.f_wind[1]] = wind[1];
-        v[self.wind_now] = match run.params.wind_mode {
-            WindMode::Off => 0.0,
-            WindMode::Model => run.turbulence.speed(time),
-            WindMode::External => v[speed],
-        };
-        v[self.crane] = ev.crane.tension;
-        v[self.slack] = slack;
+        v.write(&self.outputs, &out);
         Ok(())
     }
 
@@ -295,7 +176,8 @@ impl Model for CoarseStage {
         cx: &mut Context,
     ) -> Result<(), ModelError> {
         self.run()?;
-        let tau: [f64; 4] = self.tau.map(|r| v[r]);
+        let u = v.read(&self.inputs)?;
+        let tau = u.tau;
         for (i, t) in tau.iter().enumerate() {
             if !t.is_finite() {
                 return Err(ModelError::new(format_args!(
@@ -304,13 +186,12 @@ impl Model for CoarseStage {
                 )));
             }
         }
-        let (speed, dir) = (self.wind_speed, self.wind_direction);
         let run = self
             .run
             .as_mut()
             .ok_or_else(|| ModelError::new("the coarse stage is not initialized"))?;
         if run.params.wind_mode == WindMode::External
-            && !(v[speed].is_finite() && v[dir].is_finite())
+            && !(u.wind_speed.is_finite() && u.wind_direction.is_finite())
         {
             return Err(ModelError::new(
                 "inputs wind_speed and wind_direction must be finite numbers",
@@ -324,7 +205,7 @@ impl Model for CoarseStage {
             let plant: &Plant = &run.plant;
             let mode = run.params.wind_mode;
             let dir_mean = run.params.wind_direction_mean;
-            let external = wind::force(plant.drag, v[speed], v[dir]);
+            let external = wind::force(plant.drag, u.wind_speed, u.wind_direction);
             let turbulence = &mut run.turbulence;
             let mut f = |t: f64, s: &State<f64>| {
                 let wind = match mode {

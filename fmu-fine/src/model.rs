@@ -5,30 +5,23 @@
 //! of those points over the last communication step (zero on the first step; constant within
 //! the step: the FMU sees poses only), and integrates the plate with the leg forces held.
 
-use fmi_export::{BoolRef, Context, Declare, Model, ModelError, ModelInfo, RealRef, Values};
+use fmi_export::{Context, Declare, Model, ModelError, ModelInfo, Values};
 use nalgebra::{Vector3, Vector6};
-use printer_physics::cable::NOMINAL_HEIGHT;
-use printer_physics::interface::{PLATE_POSE, PLATE_RATE, UNIT_POSE};
 use printer_physics::platform::{base_points, nominal_plate_pose, relative_pose, BasePose};
 use serde::{Deserialize, Serialize};
 
-use crate::dynamics::{holding_forces, leg_rates, legs, Base};
+use crate::dynamics::{leg_rates, legs, Base};
 use crate::integrate::{advance, State};
-use crate::params::Params;
+use crate::params::{Params, ParamsRefs};
 use crate::stroke::stroke_exceeded;
-use crate::vars::{declare_params, ParamRefs};
+use crate::vars::{Inputs, InputsRefs, Outputs, OutputsRefs};
 
 /// The fine-stage plant model: variable handles and the plate's state.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct FineStage {
-    base_pose: [RealRef; 6],
-    force: [RealRef; 6],
-    pose: [RealRef; 6],
-    rate: [RealRef; 6],
-    leg_length: [RealRef; 6],
-    leg_velocity: [RealRef; 6],
-    stroke: BoolRef,
-    params_ref: ParamRefs,
+    inputs: InputsRefs,
+    outputs: OutputsRefs,
+    params_ref: ParamsRefs,
     params: Params,
     q: [f64; 6],
     qd: [f64; 6],
@@ -42,30 +35,15 @@ fn to_arrays(p: &[Vector3<f64>; 6]) -> [[f64; 3]; 6] {
     p.map(|v| [v.x, v.y, v.z])
 }
 
-impl FineStage {
-    fn base(&self, v: &Values) -> BasePose {
-        let b = self.base_pose.map(|h| v[h]);
-        BasePose {
-            position: Vector3::new(b[0], b[1], b[2]),
-            phi: b[3],
-            theta: b[4],
-            psi: b[5],
-        }
+/// The base pose the inputs give.
+fn base(u: &Inputs) -> BasePose {
+    let b = u.base_pose;
+    BasePose {
+        position: Vector3::new(b[0], b[1], b[2]),
+        phi: b[3],
+        theta: b[4],
+        psi: b[5],
     }
-}
-
-/// Start values of the leg forces: the inverse-statics forces that hold the plate at its
-/// nominal pose under the default base pose with the default parameters, so that a simulation
-/// with every input at its default rests instead of falling through its stroke. Computed, not
-/// typed in, so that they follow the defaults; the default geometry is far from singular
-/// (tests/fmu.rs checks the rest), and zero forces are the fallback if it ever were.
-fn default_leg_forces() -> [f64; 6] {
-    let params = Params::default();
-    let geometry = &params.geometry;
-    let pose = BasePose::default();
-    let nominal = nominal_plate_pose(geometry, &pose);
-    holding_forces(&params.plant(), &base_points(geometry, &pose), &nominal)
-        .map_or([0.0; 6], Into::into)
 }
 
 impl Model for FineStage {
@@ -80,50 +58,10 @@ impl Model for FineStage {
     };
 
     fn declare(d: &mut Declare) -> Self {
-        let start = |n: &str| if n == "z_A" { NOMINAL_HEIGHT } else { 0.0 };
-        let base_pose = UNIT_POSE.map(|(n, u, desc)| d.input_real(n, u, start(n), desc));
-        let hold = default_leg_forces();
-        let force = [1, 2, 3, 4, 5, 6].map(|i| {
-            d.input_real(
-                &format!("f_{i}"),
-                "N",
-                hold[i - 1],
-                &format!(
-                    "force of leg {i}, positive extends it; starts at the force that holds the \
-                     plate at its nominal pose under the default base"
-                ),
-            )
-        });
-        let pose = PLATE_POSE.map(|(n, u, desc)| d.output_real(n, u, desc));
-        let rate = PLATE_RATE.map(|(n, u, desc)| d.output_real(n, u, desc));
-        let leg_length = [1, 2, 3, 4, 5, 6].map(|i| {
-            d.output_real(
-                &format!("leg_length_{i}"),
-                "m",
-                &format!("length of leg {i}, |A_i - B_i| (3-48)"),
-            )
-        });
-        let leg_velocity = [1, 2, 3, 4, 5, 6].map(|i| {
-            d.output_real(
-                &format!("leg_velocity_{i}"),
-                "m/s",
-                &format!("extension rate of leg {i}, u . (dA/dt - dB/dt)"),
-            )
-        });
-        let stroke = d.output_bool(
-            "stroke_exceeded",
-            "a leg is outside [leg_length_min, leg_length_max] or the plate outside +-0.1 m / +-10 deg of its nominal pose",
-        );
-        let params_ref = declare_params(d);
         FineStage {
-            base_pose,
-            force,
-            pose,
-            rate,
-            leg_length,
-            leg_velocity,
-            stroke,
-            params_ref,
+            inputs: d.group::<Inputs>(),
+            outputs: d.group::<Outputs>(),
+            params_ref: d.group::<Params>(),
             params: Params::default(),
             q: [0.0; 6],
             qd: [0.0; 6],
@@ -139,12 +77,12 @@ impl Model for FineStage {
         v: &mut Values,
         _cx: &mut Context,
     ) -> Result<(), ModelError> {
-        let params = self.params_ref.read(v);
+        let params = v.read(&self.params_ref)?;
         params
             .validate()
             .map_err(|e| ModelError::invalid_parameter(e.name, e.why))?;
         self.params = params;
-        self.q = nominal_plate_pose(&params.geometry, &self.base(v)).into();
+        self.q = nominal_plate_pose(&params.geometry, &base(&v.read(&self.inputs)?)).into();
         self.qd = [0.0; 6];
         self.previous_base = None;
         self.base_velocity = [[0.0; 3]; 6];
@@ -154,7 +92,7 @@ impl Model for FineStage {
 
     fn outputs(&mut self, _time: f64, v: &mut Values, _cx: &mut Context) -> Result<(), ModelError> {
         let geometry = &self.params.geometry;
-        let pose = self.base(v);
+        let pose = base(&v.read(&self.inputs)?);
         let a = base_points(geometry, &pose);
         let (q, qd) = (Vector6::from(self.q), Vector6::from(self.qd));
         let legs = legs(&self.params.plant(), &a, &q);
@@ -164,14 +102,15 @@ impl Model for FineStage {
             velocities: self.base_velocity.map(Vector3::from),
         };
         let rates = leg_rates(&legs, &base, &qd);
-        for i in 0..6 {
-            v[self.pose[i]] = q[i];
-            v[self.rate[i]] = qd[i];
-            v[self.leg_length[i]] = lengths[i];
-            v[self.leg_velocity[i]] = rates[i];
-        }
         let relative = relative_pose(geometry, &pose, &q);
-        v[self.stroke] = stroke_exceeded(&self.params, &lengths, &relative);
+        let out = Outputs {
+            pose: q.into(),
+            rate: qd.into(),
+            leg_length: lengths.into(),
+            leg_velocity: rates.into(),
+            stroke_exceeded: stroke_exceeded(&self.params, &lengths, &relative),
+        };
+        v.write(&self.outputs, &out);
         Ok(())
     }
 
@@ -182,8 +121,9 @@ impl Model for FineStage {
         v: &mut Values,
         cx: &mut Context,
     ) -> Result<(), ModelError> {
+        let u = v.read(&self.inputs)?;
         let geometry = &self.params.geometry;
-        let pose = self.base(v);
+        let pose = base(&u);
         let a = base_points(geometry, &pose);
         let now = to_arrays(&a);
         if let Some((before, dt)) = self.previous_base {
@@ -195,7 +135,7 @@ impl Model for FineStage {
             points: a,
             velocities: self.base_velocity.map(Vector3::from),
         };
-        let f = Vector6::from_fn(|i, _| v[self.force[i]]);
+        let f = Vector6::from(u.force);
         let state = State {
             q: Vector6::from(self.q),
             qd: Vector6::from(self.qd),

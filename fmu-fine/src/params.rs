@@ -1,43 +1,77 @@
 //! Parameters of the fine stage (SPEC 3) with their defaults, and their validation.
 //!
-//! Validation happens once, at initialization, so that a step never meets a plate wider than
-//! its base or a massless body (whose mass matrix would be singular).
+//! Each field is one FMU parameter (the thesis's symbol as its name), declared beside it with
+//! `#[derive(Variables)]`; its start value is [`Params::default`]'s. Validation happens once,
+//! at initialization, so that a step never meets a plate wider than its base or a massless
+//! body (whose mass matrix would be singular).
 
+use fmi_export::Variables;
 use nalgebra::Vector3;
 use printer_physics::platform::Geometry;
 use serde::{Deserialize, Serialize};
 
 use crate::dynamics::Plant;
 use crate::energy::Masses;
+use crate::vars::GeometryParams;
 
 /// Every parameter of the fine plant. Units: m, rad, kg, kg m^2, N s/m, m/s^2, s.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Variables)]
+#[fmi(parameter)]
 pub struct Params {
     /// The platform's dimensions r_A, sigma_A, h_A, r_B, sigma_B, h_B and h_AB, defaults
     /// [`Geometry::default`]: held whole so that each is defined once, in `printer_physics`, for
     /// the plant and the controller's nominal model alike.
+    #[fmi(with = GeometryParams)]
     pub geometry: Geometry,
     /// Plate mass m_B, 4 kg.
+    #[fmi(name = "m_B", unit = "kg", description = "plate mass")]
     pub m_b: f64,
     /// Plate principal inertias about its X_B, Y_B, Z_B axes, 1 kg m^2 each (Table 4-6).
+    #[fmi(
+        names = ["I_Bx", "I_By", "I_Bz"],
+        unit = "kg.m2",
+        descriptions = [
+            "plate inertia about X_B",
+            "plate inertia about Y_B",
+            "plate inertia about Z_B",
+        ]
+    )]
     pub i_b: [f64; 3],
     /// Mass of a leg's fixed part m_1, 0.7 kg (Table 4-4).
+    #[fmi(
+        unit = "kg",
+        description = "mass of a leg's fixed part, at l_1/2 from the base point"
+    )]
     pub m_1: f64,
     /// Mass of a leg's moving part m_2, 0.3 kg.
+    #[fmi(
+        unit = "kg",
+        description = "mass of a leg's moving part, at l_2/2 from the plate point"
+    )]
     pub m_2: f64,
     /// Length of the fixed part l_1, 0.3 m; its mass sits at l_1/2 from A_i.
+    #[fmi(unit = "m", description = "length of a leg's fixed part")]
     pub l_1: f64,
     /// Length of the moving part l_2, 0.3 m; its mass sits at l_2/2 from B_i.
+    #[fmi(unit = "m", description = "length of a leg's moving part")]
     pub l_2: f64,
     /// Leg damping f_p on the leg's length rate, 50 N s/m.
+    #[fmi(
+        unit = "N.s/m",
+        description = "leg damping on the leg's extension rate"
+    )]
     pub f_p: f64,
     /// Gravity, 9.81 m/s^2.
+    #[fmi(unit = "m/s2", description = "gravity")]
     pub g: f64,
     /// Shortest allowed leg, 0.2 m (SPEC 3).
+    #[fmi(unit = "m", description = "shortest allowed leg")]
     pub leg_length_min: f64,
     /// Longest allowed leg, 0.6 m = l_1 + l_2 (SPEC 3).
+    #[fmi(unit = "m", description = "longest allowed leg")]
     pub leg_length_max: f64,
     /// Longest internal integration step, s.
+    #[fmi(unit = "s", description = "longest internal RK4 step")]
     pub max_substep: f64,
 }
 

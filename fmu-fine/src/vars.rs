@@ -1,159 +1,138 @@
-//! The fine stage's parameter variables: one declaration per field of [`Params`].
+//! The fine stage's inputs and outputs, and the platform's dimensions as parameters, each
+//! variable declared on its field (SPEC 7's names; the other parameters are
+//! [`crate::params::Params`]' fields).
 //!
-//! Names follow the thesis's symbols (SPEC 7: "everything in section 3"); defaults come from
-//! `Params::default()`, so the model description and the physics cannot disagree.
+//! The unit's and the plate's pose names come from `printer_physics::interface`, the one table
+//! the coarse stage and the controller also declare them from.
 
-use fmi_export::{Declare, RealRef, Values};
-use printer_physics::platform::Geometry;
-use serde::{Deserialize, Serialize};
+use fmi_export::Variables;
+use printer_physics::cable::NOMINAL_HEIGHT;
+use printer_physics::interface::{PLATE_POSE, PLATE_RATE, UNIT_POSE};
+use printer_physics::platform::{base_points, nominal_plate_pose, BasePose, Geometry};
 
+use crate::dynamics::holding_forces;
 use crate::params::Params;
 
-/// Handles of every parameter, in the order of [`Params`] with its [`Geometry`] spelled out:
-/// one handle per FMI variable, whether or not the field is nested.
-#[derive(Clone, Copy, Debug, Serialize, Deserialize)]
-pub struct ParamRefs {
-    r_a: RealRef,
-    sigma_a: RealRef,
-    h_a: RealRef,
-    r_b: RealRef,
-    sigma_b: RealRef,
-    h_b: RealRef,
-    h_ab: RealRef,
-    m_b: RealRef,
-    i_b: [RealRef; 3],
-    m_1: RealRef,
-    m_2: RealRef,
-    l_1: RealRef,
-    l_2: RealRef,
-    f_p: RealRef,
-    g: RealRef,
-    leg_length_min: RealRef,
-    leg_length_max: RealRef,
-    max_substep: RealRef,
+/// [`Geometry`] as FMU parameters: `printer_physics` knows no FMI, so this mirror declares its
+/// fields (and converts field by field, so the two cannot drift apart).
+#[derive(Clone, Copy, Debug, PartialEq, Variables)]
+#[fmi(parameter, remote = Geometry)]
+pub struct GeometryParams {
+    /// r_A.
+    #[fmi(
+        name = "r_A",
+        unit = "m",
+        description = "base-plate radius (the printing unit's)"
+    )]
+    pub r_a: f64,
+    /// sigma_A.
+    #[fmi(
+        name = "sigma_A",
+        unit = "rad",
+        description = "angle between the two base points of a leg pair"
+    )]
+    pub sigma_a: f64,
+    /// h_A.
+    #[fmi(
+        name = "h_A",
+        unit = "m",
+        description = "printing-unit height; the base plate is h_A/2 under its centre of mass"
+    )]
+    pub h_a: f64,
+    /// r_B.
+    #[fmi(
+        name = "r_B",
+        unit = "m",
+        description = "moving-plate radius, smaller than r_A"
+    )]
+    pub r_b: f64,
+    /// sigma_B.
+    #[fmi(
+        name = "sigma_B",
+        unit = "rad",
+        description = "angle between the two plate points of a leg pair"
+    )]
+    pub sigma_b: f64,
+    /// h_B.
+    #[fmi(
+        name = "h_B",
+        unit = "m",
+        description = "plate thickness; the legs attach to its upper face"
+    )]
+    pub h_b: f64,
+    /// h_AB.
+    #[fmi(
+        name = "h_AB",
+        unit = "m",
+        description = "vertical gap between base and plate attachment points at the nominal pose (7-3)"
+    )]
+    pub h_ab: f64,
 }
 
-/// Declares the parameters with their defaults and units.
-pub fn declare_params(d: &mut Declare) -> ParamRefs {
-    let p = Params::default();
-    let mut real = |name: &str, unit: &'static str, start: f64, desc: &str| {
-        d.parameter_real(name, unit, start, desc)
-    };
-    ParamRefs {
-        r_a: real(
-            "r_A",
-            "m",
-            p.geometry.r_a,
-            "base-plate radius (the printing unit's)",
-        ),
-        sigma_a: real(
-            "sigma_A",
-            "rad",
-            p.geometry.sigma_a,
-            "angle between the two base points of a leg pair",
-        ),
-        h_a: real(
-            "h_A",
-            "m",
-            p.geometry.h_a,
-            "printing-unit height; the base plate is h_A/2 under its centre of mass",
-        ),
-        r_b: real(
-            "r_B",
-            "m",
-            p.geometry.r_b,
-            "moving-plate radius, smaller than r_A",
-        ),
-        sigma_b: real(
-            "sigma_B",
-            "rad",
-            p.geometry.sigma_b,
-            "angle between the two plate points of a leg pair",
-        ),
-        h_b: real(
-            "h_B",
-            "m",
-            p.geometry.h_b,
-            "plate thickness; the legs attach to its upper face",
-        ),
-        h_ab: real(
-            "h_AB",
-            "m",
-            p.geometry.h_ab,
-            "vertical gap between base and plate attachment points at the nominal pose (7-3)",
-        ),
-        m_b: real("m_B", "kg", p.m_b, "plate mass"),
-        i_b: [
-            real("I_Bx", "kg.m2", p.i_b[0], "plate inertia about X_B"),
-            real("I_By", "kg.m2", p.i_b[1], "plate inertia about Y_B"),
-            real("I_Bz", "kg.m2", p.i_b[2], "plate inertia about Z_B"),
-        ],
-        m_1: real(
-            "m_1",
-            "kg",
-            p.m_1,
-            "mass of a leg's fixed part, at l_1/2 from the base point",
-        ),
-        m_2: real(
-            "m_2",
-            "kg",
-            p.m_2,
-            "mass of a leg's moving part, at l_2/2 from the plate point",
-        ),
-        l_1: real("l_1", "m", p.l_1, "length of a leg's fixed part"),
-        l_2: real("l_2", "m", p.l_2, "length of a leg's moving part"),
-        f_p: real(
-            "f_p",
-            "N.s/m",
-            p.f_p,
-            "leg damping on the leg's extension rate",
-        ),
-        g: real("g", "m/s2", p.g, "gravity"),
-        leg_length_min: real(
-            "leg_length_min",
-            "m",
-            p.leg_length_min,
-            "shortest allowed leg",
-        ),
-        leg_length_max: real(
-            "leg_length_max",
-            "m",
-            p.leg_length_max,
-            "longest allowed leg",
-        ),
-        max_substep: real(
-            "max_substep",
-            "s",
-            p.max_substep,
-            "longest internal RK4 step",
-        ),
-    }
+/// The base (the coarse stage's pose) and the leg forces (the controller's).
+#[derive(Clone, Copy, Debug, PartialEq, Variables)]
+#[fmi(input)]
+pub struct Inputs {
+    /// x_A .. psi_A: the printing unit's pose; the base plate sits h_A/2 under it.
+    #[fmi(table = UNIT_POSE)]
+    pub base_pose: [f64; 6],
+    /// f_1 .. f_6 (N).
+    #[fmi(
+        name = "f",
+        unit = "N",
+        description = "force of leg {i}, positive extends it; starts at the force that holds the plate at its nominal pose under the default base"
+    )]
+    pub force: [f64; 6],
 }
 
-impl ParamRefs {
-    /// The parameter values currently in `v`.
-    pub fn read(&self, v: &Values) -> Params {
-        Params {
-            geometry: Geometry {
-                r_a: v[self.r_a],
-                sigma_a: v[self.sigma_a],
-                h_a: v[self.h_a],
-                r_b: v[self.r_b],
-                sigma_b: v[self.sigma_b],
-                h_b: v[self.h_b],
-                h_ab: v[self.h_ab],
-            },
-            m_b: v[self.m_b],
-            i_b: self.i_b.map(|h| v[h]),
-            m_1: v[self.m_1],
-            m_2: v[self.m_2],
-            l_1: v[self.l_1],
-            l_2: v[self.l_2],
-            f_p: v[self.f_p],
-            g: v[self.g],
-            leg_length_min: v[self.leg_length_min],
-            leg_length_max: v[self.leg_length_max],
-            max_substep: v[self.max_substep],
+impl Default for Inputs {
+    /// The unit at its nominal height and the forces that hold the plate there.
+    fn default() -> Self {
+        let mut base_pose = [0.0; 6];
+        base_pose[2] = NOMINAL_HEIGHT;
+        Inputs {
+            base_pose,
+            force: default_leg_forces(),
         }
     }
+}
+
+/// Start values of the leg forces: the inverse-statics forces that hold the plate at its
+/// nominal pose under the default base pose with the default parameters, so that a simulation
+/// with every input at its default rests instead of falling through its stroke. Computed, not
+/// typed in, so that they follow the defaults; the default geometry is far from singular
+/// (tests/fmu.rs checks the rest), and zero forces are the fallback if it ever were.
+fn default_leg_forces() -> [f64; 6] {
+    let params = Params::default();
+    let geometry = &params.geometry;
+    let pose = BasePose::default();
+    let nominal = nominal_plate_pose(geometry, &pose);
+    holding_forces(&params.plant(), &base_points(geometry, &pose), &nominal)
+        .map_or([0.0; 6], Into::into)
+}
+
+/// The plate (the nozzle) and the legs, after each step.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Variables)]
+#[fmi(output)]
+pub struct Outputs {
+    /// x_B .. zeta_B.
+    #[fmi(table = PLATE_POSE)]
+    pub pose: [f64; 6],
+    /// vx_B .. dzeta_B.
+    #[fmi(table = PLATE_RATE)]
+    pub rate: [f64; 6],
+    /// Leg lengths (m).
+    #[fmi(unit = "m", description = "length of leg {i}, |A_i - B_i| (3-48)")]
+    pub leg_length: [f64; 6],
+    /// Leg extension rates (m/s).
+    #[fmi(
+        unit = "m/s",
+        description = "extension rate of leg {i}, u . (dA/dt - dB/dt)"
+    )]
+    pub leg_velocity: [f64; 6],
+    /// A leg or the plate is outside its stroke.
+    #[fmi(
+        description = "a leg is outside [leg_length_min, leg_length_max] or the plate outside +-0.1 m / +-10 deg of its nominal pose"
+    )]
+    pub stroke_exceeded: bool,
 }

@@ -1,7 +1,8 @@
 //! The registry of the project's FMUs: one line each.
 
-use fmi_export::description::{documentation, model_description, table_of};
+use fmi_export::description::{description_of, documentation, table_of};
 use fmi_export::{DeclareError, Model, Table};
+use fmi_schema::fmi2::ModelDescription;
 
 /// One FMU: where its export crate is and how to describe it.
 pub struct Fmu {
@@ -11,8 +12,8 @@ pub struct Fmu {
     pub package: &'static str,
     /// Folder whose `resources/` subfolder (if any) goes into the archive.
     pub dir: &'static str,
-    /// modelDescription.xml.
-    pub xml: fn() -> Result<String, DeclareError>,
+    /// The model description.
+    pub description: fn() -> Result<ModelDescription, DeclareError>,
     /// documentation/index.html.
     pub doc: fn() -> Result<String, DeclareError>,
     /// Its component name in the printer system, if it is part of it.
@@ -31,9 +32,18 @@ const fn fmu<M: Model>(
         id: M::INFO.model_identifier,
         package,
         dir,
-        xml: model_description::<M>,
+        description: description_of::<M>,
         doc: documentation::<M>,
         table: table_of::<M>,
+    }
+}
+
+impl Fmu {
+    /// modelDescription.xml.
+    pub fn xml(&self) -> Result<String, DeclareError> {
+        (self.description)()?
+            .to_xml()
+            .map_err(|e| DeclareError::Xml(e.to_string()))
     }
 }
 
@@ -51,45 +61,33 @@ pub const FMUS: &[Fmu] = &[
 
 #[cfg(test)]
 mod tests {
-    use super::FMUS;
-    use quick_xml::events::Event;
-    use quick_xml::Reader;
+    use fmi_schema::fmi2::ModelDescription;
 
-    /// (name, valueReference, causality) of every ScalarVariable, read back from the XML.
-    fn scalar_variables(xml: &str) -> Vec<(String, u32, String)> {
-        let mut reader = Reader::from_str(xml);
-        let mut out = Vec::new();
-        loop {
-            match reader.read_event().expect("well-formed XML") {
-                Event::Start(e) if e.name().into_inner() == "ScalarVariable" => {
-                    let attr = |k: &str| {
-                        e.attributes()
-                            .flatten()
-                            .find(|a| a.key.into_inner() == k)
-                            .map(|a| a.value.into_owned())
-                            .unwrap_or_default()
-                    };
-                    let vr = attr("valueReference").parse().expect("integer vr");
-                    out.push((attr("name"), vr, attr("causality")));
-                }
-                Event::Eof => break,
-                _ => {}
-            }
+    use super::FMUS;
+
+    #[test]
+    fn every_model_description_reads_back_as_written() {
+        for f in FMUS {
+            let written = (f.description)().expect("valid table");
+            let xml = f.xml().expect("valid table");
+            let read = ModelDescription::from_xml(&xml).expect("readable");
+            assert!(read == written, "{}: the XML does not read back", f.id);
         }
-        out
     }
 
     #[test]
     fn xml_round_trips_to_the_variable_table() {
         for f in FMUS {
-            let xml = (f.xml)().expect("valid table");
-            let parsed = scalar_variables(&xml);
+            let xml = f.xml().expect("valid table");
+            let parsed = ModelDescription::from_xml(&xml).expect("readable");
+            let parsed = parsed.model_variables.variables;
             let table = (f.table)().expect("valid table");
             assert_eq!(parsed.len(), table.variables().len(), "{}", f.id);
             for (vr, (v, p)) in table.variables().iter().zip(&parsed).enumerate() {
+                let causality = p.causality.as_ref().map(|c| c.parse());
                 assert_eq!(
-                    (&v.name, vr as u32, v.causality.as_str()),
-                    (&p.0, p.1, p.2.as_str())
+                    (&v.name, Ok(vr as u32), Some(Ok(v.causality))),
+                    (&p.name, p.value_reference.parse(), causality)
                 );
             }
         }
@@ -102,7 +100,7 @@ mod tests {
             let path = root.join("modelDescription").join(format!("{}.xml", f.id));
             let committed = std::fs::read_to_string(&path).unwrap_or_default();
             assert!(
-                committed == (f.xml)().expect("valid table"),
+                committed == f.xml().expect("valid table"),
                 "{} is stale: run `cargo xtask descriptions`",
                 path.display()
             );

@@ -30,7 +30,9 @@ pub fn write_descriptions(root: &Path) -> Result<()> {
     let dir = root.join("modelDescription");
     fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
     for f in FMUS {
-        let xml = (f.xml)().with_context(|| format!("{}: variable table", f.id))?;
+        let xml = f
+            .xml()
+            .with_context(|| format!("{}: variable table", f.id))?;
         let path = dir.join(format!("{}.xml", f.id));
         fs::write(&path, xml).with_context(|| format!("writing {}", path.display()))?;
         println!("wrote {}", path.display());
@@ -97,7 +99,9 @@ fn add_dir(
 }
 
 fn package_one(root: &Path, f: &Fmu, out: &Path) -> Result<PathBuf> {
-    let xml = (f.xml)().with_context(|| format!("{}: variable table", f.id))?;
+    let xml = f
+        .xml()
+        .with_context(|| format!("{}: variable table", f.id))?;
     let doc = (f.doc)().with_context(|| format!("{}: variable table", f.id))?;
     let lib = target_dir(root)
         .join("release")

@@ -20,18 +20,17 @@ use nalgebra::{Vector2, Vector3, Vector6};
 use printer_physics::rotation::q_a;
 use serde::{Deserialize, Serialize};
 
-use crate::anchors::{AnchorEstimate, CableReading, PRIOR_SD};
-use crate::feedforward::{FF_LOOKAHEAD, FF_STIFFNESS_GAIN, FF_YAW_FILTER};
-use crate::fine::{base_pose, KD_DEFAULT};
+use crate::anchors::{AnchorEstimate, CableReading};
+use crate::fine::base_pose;
 use crate::hinf::{self, Hinf};
 use crate::nominal::Nominal;
 use crate::pi::Pi;
 pub use laws::LawError;
 use laws::{Commands, Laws, Measured, Settings};
-use params::TORQUE_LIMITS;
+use params::Params;
 use printer_physics::platform::base_points;
-use setup::Reference;
-use vars::Vars;
+use setup::{Checked, Reference};
+use vars::{AnchorOffset, Calculated, Inputs, Outputs, Vars};
 
 /// The plate error of the last `outputs` evaluation, the one the leg forces held over the next
 /// step were computed from, with its time.
@@ -120,18 +119,17 @@ pub struct Controller {
 }
 
 impl Controller {
-    fn measured(&self, v: &Values) -> Measured {
-        let i = &self.vars.inputs;
-        let p = i.pose.map(|h| v[h]);
+    fn measured(&self, u: &Inputs) -> Measured {
+        let p = u.pose;
         Measured {
             position: Vector3::new(p[0], p[1], p[2]),
             angles: [p[3], p[4], p[5]],
-            drum_angle: i.drum_angle.map(|h| v[h]),
-            drum_rate: i.drum_rate.map(|h| v[h]),
-            tension: i.tension.map(|h| v[h]),
-            wind: Vector2::new(v[i.wind[0]], v[i.wind[1]]),
-            plate: Vector6::from_fn(|k, _| v[i.plate[k]]),
-            plate_rate: Vector6::from_fn(|k, _| v[i.plate_rate[k]]),
+            drum_angle: u.drum_angle,
+            drum_rate: u.drum_rate,
+            tension: u.tension,
+            wind: Vector2::from(u.wind),
+            plate: Vector6::from(u.plate),
+            plate_rate: Vector6::from(u.plate_rate),
             base_rate: self.base.rates(),
         }
     }
@@ -202,41 +200,21 @@ impl Model for Controller {
     };
 
     fn declare(d: &mut Declare) -> Self {
-        let nominal = Nominal::default();
-        let vars = vars::declare(d, &nominal);
-        let settings = Settings {
-            hinf: false,
-            ff: true,
-            pi: true,
-            fine: true,
-            fine_ff: true,
-            fine_mass: nominal.plate_mass,
-            ff_lookahead: FF_LOOKAHEAD,
-            ff_gain: FF_STIFFNESS_GAIN,
-            tau_pre_min: nominal.tau_pre,
-            tau_limits: TORQUE_LIMITS,
-            z_ref: nominal.plate_height(),
-            kd_b: KD_DEFAULT,
-            fine_sampled: true,
-            fine_damping: 0.0,
-            fine_dynamics: true,
-            identify_anchors: true,
-            ff_yaw_filter: FF_YAW_FILTER,
-        };
+        let defaults = Checked::new(&Params::default());
         Controller {
-            vars,
-            settings,
+            vars: Vars::declare(d),
+            settings: defaults.settings,
             reference: Reference::default(),
-            coarse_pi: Pi::new(Vector2::zeros(), Vector2::zeros(), 0.0),
-            fine_pi: Pi::new(Vector6::zeros(), Vector6::zeros(), 0.0),
+            coarse_pi: defaults.coarse_pi,
+            fine_pi: defaults.fine_pi,
             hinf: None,
             start_time: 0.0,
             issued: None,
             base: BaseHistory::default(),
             reported: false,
-            anchors: AnchorEstimate::new(PRIOR_SD),
+            anchors: defaults.anchors,
             yaw: 0.0,
-            nominal,
+            nominal: Nominal::default(),
         }
     }
 
@@ -246,9 +224,11 @@ impl Model for Controller {
         v: &mut Values,
         cx: &mut Context,
     ) -> Result<(), ModelError> {
-        let p = self.vars.params;
-        let checked = setup::check_parameters(&p, v)?;
-        self.reference = Reference::new(v.string(p.trajectory), v[p.speed])?;
+        let p: Params = v.read(&self.vars.params)?;
+        let checked = setup::check_parameters(&p)?;
+        self.reference = Reference::new(&p.trajectory, p.speed)?;
+        let track_duration = self.reference.trajectory().duration();
+        v.write(&self.vars.calculated, &Calculated { track_duration });
         self.settings = checked.settings;
         self.coarse_pi = checked.coarse_pi;
         self.fine_pi = checked.fine_pi;
@@ -256,11 +236,11 @@ impl Model for Controller {
         self.yaw = 0.0;
         self.hinf = if self.settings.hinf {
             let bad = |e| ModelError::invalid_parameter("hinf_design", e);
-            let choice: hinf::Choice = v.string(p.hinf_design).parse().map_err(bad)?;
+            let choice: hinf::Choice = p.hinf_design.parse().map_err(bad)?;
             let k = hinf::load(&choice, cx.resources()).map_err(bad)?;
             cx.info(format_args!(
                 "controller: H-infinity controller '{}' of order {} (gamma {}) loaded",
-                v.string(p.hinf_design),
+                p.hinf_design,
                 k.order(),
                 k.gamma()
             ));
@@ -279,7 +259,8 @@ impl Model for Controller {
     }
 
     fn outputs(&mut self, time: f64, v: &mut Values, _cx: &mut Context) -> Result<(), ModelError> {
-        let m = self.measured(v);
+        let u = v.read(&self.vars.inputs)?;
+        let m = self.measured(&u);
         if self.issued.is_none() && self.settings.ff_yaw_filter > 0.0 {
             // The filter starts where the unit is: its start equilibrium turns it a little
             // when the anchors are misaligned.
@@ -296,29 +277,28 @@ impl Model for Controller {
         self.base
             .record(time, base_points(&self.nominal.platform, &pose));
         // Measured again: the base points' rates include the instant just recorded.
-        let c = self.commands(time, &self.measured(v))?;
+        let c = self.commands(time, &self.measured(&u))?;
         self.issued = Some(Issued {
             time,
             plate_error: c.plate_error,
         });
-        let o = self.vars.outputs;
-        for i in 0..4 {
-            v[o.tau[i]] = c.tau[i];
-            for (term, handles) in c.terms.iter().zip(&o.terms) {
-                v[handles[i]] = term[i];
-            }
-        }
-        for k in 0..6 {
-            v[o.force[k]] = c.force[k];
-        }
-        v[o.reference[0]] = c.reference.pos.x;
-        v[o.reference[1]] = c.reference.pos.y;
-        v[o.error[0]] = c.coarse_error.norm();
-        v[o.error[1]] = c.plate_error.fixed_rows::<2>(0).norm();
-        for (d, h) in self.anchors.offsets().iter().zip(&o.anchor_offsets) {
-            v[h[0]] = d.x;
-            v[h[1]] = d.y;
-        }
+        let [tau_pre, tau_ff, tau_pi, tau_hinf] = c.terms.map(Into::into);
+        let out = Outputs {
+            tau: c.tau.into(),
+            force: c.force.into(),
+            reference: [c.reference.pos.x, c.reference.pos.y],
+            e_a: c.coarse_error.norm(),
+            e_b: c.plate_error.fixed_rows::<2>(0).norm(),
+            tau_pre,
+            tau_ff,
+            tau_pi,
+            tau_hinf,
+            anchor_offsets: self
+                .anchors
+                .offsets()
+                .map(|d| AnchorOffset { dx: d.x, dy: d.y }),
+        };
+        v.write(&self.vars.outputs, &out);
         Ok(())
     }
 
@@ -329,7 +309,7 @@ impl Model for Controller {
         v: &mut Values,
         cx: &mut Context,
     ) -> Result<(), ModelError> {
-        let m = self.measured(v);
+        let m = self.measured(&v.read(&self.vars.inputs)?);
         let c = self.commands(time, &m)?;
         self.report(time, &c, cx);
         if self.settings.pi {

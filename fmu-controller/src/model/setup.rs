@@ -2,7 +2,7 @@
 //! reference track (kept in snapshots as its name and speed), and a look along the track for
 //! the pre-tension it will need.
 
-use fmi_export::{Context, ModelError, Values};
+use fmi_export::{Context, ModelError};
 use nalgebra::{SVector, Vector2};
 use serde::{Deserialize, Serialize};
 
@@ -126,10 +126,8 @@ fn require(ok: bool, name: &str, why: &str) -> Result<(), ModelError> {
 }
 
 /// Checks every numeric parameter and builds the settings and PIs.
-pub fn check_parameters(p: &Params, v: &Values) -> Result<Checked, ModelError> {
-    let [kp_a, ki_a, max_a] = p.coarse_pi.map(|h| v[h]);
-    let [tau_pre_min, tau_min, tau_max] = p.torque.map(|h| v[h]);
-    let gains = [("kp_A", kp_a), ("ki_A", ki_a)];
+pub fn check_parameters(p: &Params) -> Result<Checked, ModelError> {
+    let gains = [("kp_A", p.kp_a), ("ki_A", p.ki_a)];
     for (name, g) in gains {
         require(
             g >= 0.0 && g.is_finite(),
@@ -138,12 +136,12 @@ pub fn check_parameters(p: &Params, v: &Values) -> Result<Checked, ModelError> {
         )?;
     }
     for (k, axis) in AXES_B.iter().enumerate() {
-        for (prefix, h) in [
+        for (prefix, g) in [
             ("kp_B", p.kp_b[k]),
             ("ki_B", p.ki_b[k]),
             ("kd_B", p.kd_b[k]),
         ] {
-            let ok = v[h] >= 0.0 && v[h].is_finite();
+            let ok = g >= 0.0 && g.is_finite();
             require(
                 ok,
                 &format!("{prefix}_{axis}"),
@@ -151,83 +149,90 @@ pub fn check_parameters(p: &Params, v: &Values) -> Result<Checked, ModelError> {
             )?;
         }
     }
-    let max_b = v[p.integral_max_b];
-    for (name, m) in [("integral_max_A", max_a), ("integral_max_B", max_b)] {
+    for (name, m) in [
+        ("integral_max_A", p.integral_max_a),
+        ("integral_max_B", p.integral_max_b),
+    ] {
         require(m > 0.0, name, "must be positive (the anti-windup bound)")?;
     }
     require(
-        tau_pre_min > 0.0 && tau_pre_min.is_finite(),
+        p.tau_pre_min > 0.0 && p.tau_pre_min.is_finite(),
         "tau_pre_min",
         "must be positive: every cable stays taut",
     )?;
     require(
-        tau_min <= tau_pre_min,
+        p.tau_min <= p.tau_pre_min,
         "tau_min",
         "must not exceed tau_pre_min",
     )?;
-    require(tau_max > tau_pre_min, "tau_max", "must exceed tau_pre_min")?;
-    require(v[p.z_b_ref].is_finite(), "z_B_ref", "must be finite")?;
-    let lookahead = v[p.ff_lookahead];
     require(
-        (0.0..=0.1).contains(&lookahead),
+        p.tau_max > p.tau_pre_min,
+        "tau_max",
+        "must exceed tau_pre_min",
+    )?;
+    require(p.z_b_ref.is_finite(), "z_B_ref", "must be finite")?;
+    require(
+        (0.0..=0.1).contains(&p.ff_lookahead),
         "ff_lookahead",
         "must be within 0..0.1 s",
     )?;
-    let [hinf, ff, pi, fine, fine_ff] = p.enable.map(|h| v[h]);
-    let fine_mass = v[p.fine_mass];
     require(
-        fine_mass >= 0.0 && fine_mass.is_finite(),
+        p.fine_mass >= 0.0 && p.fine_mass.is_finite(),
         "m_ff_B",
         "must be zero or positive and finite",
     )?;
-    let ff_yaw_filter = v[p.ff_yaw_filter];
     require(
-        ff_yaw_filter >= 0.0 && ff_yaw_filter.is_finite(),
+        p.ff_yaw_filter >= 0.0 && p.ff_yaw_filter.is_finite(),
         "ff_yaw_filter",
         "must be zero or positive and finite",
     )?;
-    let prior_sd = v[p.anchor_prior_sd];
     require(
-        prior_sd > 0.0 && prior_sd.is_finite(),
+        p.anchor_prior_sd > 0.0 && p.anchor_prior_sd.is_finite(),
         "anchor_prior_sd",
         "must be positive and finite",
     )?;
-    let fine_damping = v[p.fine_damping];
     require(
-        fine_damping >= 0.0 && fine_damping.is_finite(),
+        p.fine_damping >= 0.0 && p.fine_damping.is_finite(),
         "f_p_ff_B",
         "must be zero or positive and finite",
     )?;
-    Ok(Checked {
-        settings: Settings {
-            hinf,
-            ff,
-            pi,
-            fine,
-            fine_ff,
-            fine_mass,
-            ff_lookahead: lookahead,
-            ff_gain: v[p.ff_gain],
-            tau_pre_min,
-            tau_limits: [tau_min, tau_max],
-            z_ref: v[p.z_b_ref],
-            kd_b: p.kd_b.map(|h| v[h]),
-            fine_sampled: v[p.fine_sampled],
-            fine_damping,
-            fine_dynamics: v[p.fine_dynamics],
-            identify_anchors: v[p.identify_anchors],
-            ff_yaw_filter,
-        },
-        anchors: AnchorEstimate::new(prior_sd),
-        coarse_pi: Pi::new(
-            SVector::from_element(kp_a),
-            SVector::from_element(ki_a),
-            max_a,
-        ),
-        fine_pi: Pi::new(
-            SVector::from_fn(|k, _| v[p.kp_b[k]]),
-            SVector::from_fn(|k, _| v[p.ki_b[k]]),
-            max_b,
-        ),
-    })
+    Ok(Checked::new(p))
+}
+
+impl Checked {
+    /// The settings and the controllers at rest of parameters `p` (checked or the defaults).
+    pub fn new(p: &Params) -> Self {
+        Checked {
+            settings: Settings {
+                hinf: p.enable_hinf,
+                ff: p.enable_ff,
+                pi: p.enable_pi,
+                fine: p.enable_fine,
+                fine_ff: p.enable_fine_ff,
+                fine_mass: p.fine_mass,
+                ff_lookahead: p.ff_lookahead,
+                ff_gain: p.ff_gain,
+                tau_pre_min: p.tau_pre_min,
+                tau_limits: [p.tau_min, p.tau_max],
+                z_ref: p.z_b_ref,
+                kd_b: p.kd_b,
+                fine_sampled: p.fine_sampled,
+                fine_damping: p.fine_damping,
+                fine_dynamics: p.fine_dynamics,
+                identify_anchors: p.identify_anchors,
+                ff_yaw_filter: p.ff_yaw_filter,
+            },
+            anchors: AnchorEstimate::new(p.anchor_prior_sd),
+            coarse_pi: Pi::new(
+                SVector::from_element(p.kp_a),
+                SVector::from_element(p.ki_a),
+                p.integral_max_a,
+            ),
+            fine_pi: Pi::new(
+                SVector::from(p.kp_b),
+                SVector::from(p.ki_b),
+                p.integral_max_b,
+            ),
+        }
+    }
 }
