@@ -7,6 +7,7 @@ mod common;
 use common::Fmu;
 use fmi_export::{Causality, Status, Variable};
 use fmu_coarse::CoarseStage;
+use fmu_controller::trajectory::{TrackKind, Trajectory};
 use fmu_controller::Controller;
 use fmu_fine::FineStage;
 
@@ -193,4 +194,22 @@ fn every_coarse_input_is_a_coarse_plant_output_and_the_fmus_close_the_loop_by_na
     }
     println!("coarse FMU by name, 2 s of the circle: max e_A {worst:.3e} m");
     assert!(worst < 1e-3, "{worst}");
+}
+
+#[test]
+fn track_duration_is_the_reference_tracks_at_the_set_speed() {
+    let vars = Fmu::<Controller>::new(None);
+    let v = find(vars.inst.table().variables(), "track_duration");
+    assert_eq!(
+        (v.causality, v.unit),
+        (Causality::CalculatedParameter, Some("s"))
+    );
+    for (track, kind, speed) in [
+        ("circle", TrackKind::Circle, 0.3),
+        ("square", TrackKind::Square, 0.5),
+    ] {
+        let mut c = common::controller(track, speed, &[]);
+        let expected = Trajectory::new(kind, speed).unwrap().duration();
+        assert_eq!(c.get("track_duration"), expected, "{track} at {speed} m/s");
+    }
 }

@@ -96,9 +96,9 @@ impl Default for Params {
 
 /// Default internal step: 2.5 ms, two RK4 steps per 5 ms communication step. The fastest plant
 /// mode is the leg damping (rate about 6 f_p / m, some 50 1/s), so lambda h ~ 0.1 and the
-/// RK4 error is ~1e-7 of the motion per step; `substep_convergence` in the tests measures it
-/// (9e-11 m against a ten times finer step; a single 5 ms step gives 1.5e-9 m, above that
-/// test's 1e-9 m bound, and would integrate with the raw communication step).
+/// RK4 error is ~1e-7 of the motion per step; `substep_convergence` in the tests bounds it
+/// against a ten times finer step (a single 5 ms step would not meet that bound, and would
+/// integrate with the raw communication step).
 pub const DEFAULT_SUBSTEP: f64 = 2.5e-3;
 
 /// A parameter that cannot be used, named as in the model description.

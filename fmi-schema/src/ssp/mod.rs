@@ -4,14 +4,21 @@
 //! `ssv:`, and `osp:` for libcosim's step-size annotation) and the matching `xmlns`
 //! declarations; they are read by local name, whatever prefix a document binds.
 
+mod connectors;
+mod experiment;
 mod ssd;
 mod ssv;
 
+pub use connectors::{
+    Connection, Connections, Connector, ConnectorEnumeration, ConnectorReal, ConnectorType,
+    Connectors, LinearTransformation,
+};
+pub use experiment::{
+    Annotation, Annotations, DefaultExperiment, FixedStepAlgorithm, OspAlgorithm,
+};
 pub use ssd::{
-    Annotation, Annotations, Component, Connection, Connections, Connector, ConnectorEnumeration,
-    ConnectorReal, ConnectorType, Connectors, DefaultExperiment, Elements, FixedStepAlgorithm,
-    LinearTransformation, OspAlgorithm, ParameterBinding, ParameterBindings, ParameterMapping,
-    ParameterValues, System, SystemStructureDescription,
+    Component, Elements, ParameterBinding, ParameterBindings, ParameterMapping, ParameterValues,
+    System, SystemStructureDescription,
 };
 pub use ssv::{BooleanValue, EnumerationValue, IntegerValue, RealValue, StringValue};
 pub use ssv::{Parameter, ParameterSet, ParameterValue, Parameters, ValueElementError};

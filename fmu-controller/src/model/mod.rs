@@ -39,17 +39,14 @@ use vars::{AnchorOffset, Calculated, Inputs, Outputs, Vars};
 /// Gauss-Seidel master (the orchestrator's default) steps the plants first and sets their
 /// outputs at t + h as the controller's inputs before calling `do_step(t)`, so the error of
 /// those inputs is ref(t) - q_B(t + h) = e(t + h) - v h on a straight run at speed v. The
-/// integral drives the mean of its input to zero, so the plate settles one step behind the
-/// track: measured on the spiral at 0.3 m/s with wind, 1.30 mm mean along-track lag, 1.51 mm
-/// max nozzle error, 0.14 mm with K_I = 0 and 0.18 mm along-track under the Jacobi master.
-/// Integrating the issued error is the sampled-data PI I_(k+1) = I_k + K_I h e_k with e_k the
-/// error u_k was computed from: 0.18 mm max on that spiral with this alone
-/// (`fine_pi_sampled = false` restores the previous behaviour). Under a Jacobi master
-/// (libcosim's) the outputs read at t come from the inputs of t - h, so the issued error is
-/// ref(t) - q_B(t - h) and this variant leads by v h instead (the same spiral: +1.49 mm
-/// along-track, 1.51 mm max, against 1.76 mm max and 0.50 mm RMS with `false`); the
-/// controller cannot tell the two orders apart (the same calls in the same sequence), so the
-/// switch is the master's user's to set.
+/// integral drives the mean of its input to zero, so the plate settles one step (v h) behind
+/// the track. Integrating the issued error is the sampled-data PI I_(k+1) = I_k + K_I h e_k
+/// with e_k the error u_k was computed from, which has no such lag (`fine_pi_sampled = false`
+/// restores the previous behaviour; the README's findings give the figures). Under a Jacobi
+/// master (libcosim's) the outputs read at t come from the inputs of t - h, so the issued
+/// error is ref(t) - q_B(t - h) and this variant leads by v h instead; the controller cannot
+/// tell the two orders apart (the same calls in the same sequence), so the switch is the
+/// master's user's to set.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct Issued {
     /// Time of the evaluation \[s\].
@@ -267,9 +264,8 @@ impl Model for Controller {
             self.yaw = m.angles[2];
         }
         if self.settings.identify_anchors && self.issued.is_none() {
-            // The first command already spans the cables from measured anchors (without it,
-            // on the worst misaligned set-up: a 32 mm coarse and 5 mm nozzle kick in the
-            // first 0.5 s).
+            // The first command already spans the cables from measured anchors: from the
+            // nominal ones, a misaligned set-up starts with a kick of the unit and the nozzle.
             self.anchors.update(&self.nominal, &cable_reading(&m));
         }
         let [phi, theta, psi] = m.angles;
