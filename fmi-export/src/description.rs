@@ -123,7 +123,8 @@ fn unit_definitions(table: &Table) -> Option<UnitDefinitions> {
 }
 
 fn scalar_variable(vr: usize, v: &Variable) -> ScalarVariable {
-    // `initial` only where it differs from the default the standard gives the causality.
+    // Parameters and outputs leave `initial` to the default the standard gives their causality
+    // (exact, calculated); locals state it.
     let initial = match v.initial {
         Some(Initial::Exact) if v.causality != Causality::Parameter => Some(Initial::Exact),
         Some(Initial::Calculated) if v.causality == Causality::Local => Some(Initial::Calculated),
