@@ -106,7 +106,7 @@ impl Model for FineStage {
         let out = Outputs {
             pose: q.into(),
             rate: qd.into(),
-            leg_length: lengths.into(),
+            leg_length: lengths,
             leg_velocity: rates.into(),
             stroke_exceeded: stroke_exceeded(&self.params, &lengths, &relative),
         };
