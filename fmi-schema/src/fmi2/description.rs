@@ -2,7 +2,9 @@
 //!
 //! Field order is the order the standard's schema gives the attributes and elements, which is
 //! the order they are written in. Elements an importer of co-simulation FMUs does not use
-//! (`ModelExchange`, `VendorAnnotations`, `SourceFiles`, `DisplayUnit`) are skipped on reading.
+//! (`ModelExchange`, `VendorAnnotations`, `SourceFiles`, `DisplayUnit`) are skipped on reading,
+//! and the required names of units and log categories, which it does not look up, read as
+//! empty when missing: a reader is as strict as its importer needs, no stricter.
 
 use serde::{Deserialize, Serialize};
 
@@ -224,7 +226,7 @@ pub struct UnitDefinitions {
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Unit {
     /// `name`, as variables' `unit` attributes refer to it.
-    #[serde(rename = "@name")]
+    #[serde(rename = "@name", default)]
     pub name: String,
     /// `<BaseUnit>`.
     #[serde(rename = "BaseUnit", default, skip_serializing_if = "Option::is_none")]
@@ -323,7 +325,7 @@ pub struct LogCategories {
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Category {
     /// `name`.
-    #[serde(rename = "@name")]
+    #[serde(rename = "@name", default)]
     pub name: String,
     /// `description`.
     #[serde(

@@ -333,11 +333,11 @@ pub struct EnumerationType {
 /// `<Item>` of an enumeration type.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct EnumerationItem {
-    /// `name`.
-    #[serde(rename = "@name")]
+    /// `name` (read as empty when missing: an importer exchanges the value).
+    #[serde(rename = "@name", default)]
     pub name: String,
     /// `value`.
-    #[serde(rename = "@value")]
+    #[serde(rename = "@value", default)]
     pub value: Attr<i32>,
     /// `description`.
     #[serde(

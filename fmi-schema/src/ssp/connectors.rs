@@ -20,11 +20,13 @@ pub struct Connectors {
 /// `<ssd:Connector>`: one variable of a component, with its type element.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Connector {
-    /// `name`: the FMU variable's name.
-    #[serde(rename = "@name")]
+    /// `name`: the FMU variable's name (read as empty when missing: a master connects by the
+    /// connections' names, not the connectors').
+    #[serde(rename = "@name", default)]
     pub name: String,
-    /// `kind`: input, output, parameter, calculatedParameter, inout.
-    #[serde(rename = "@kind")]
+    /// `kind`: input, output, parameter, calculatedParameter, inout (read as empty when
+    /// missing, as above).
+    #[serde(rename = "@kind", default)]
     pub kind: String,
     /// `description`.
     #[serde(
