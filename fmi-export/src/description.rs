@@ -1,12 +1,10 @@
-//! modelDescription.xml, the GUID and the HTML documentation, all written from the variable table.
+//! modelDescription.xml and the GUID, written from the variable table.
 //!
 //! The description is built as [`fmi_schema::fmi2::ModelDescription`], the structure the
 //! importer reads, and serialized by it. The GUID is a hash of the description itself
 //! (written with an empty GUID), so any change of a variable, a start value or the version
 //! gives a new GUID: libcosim caches unpacked FMUs by GUID and would otherwise run a stale
 //! binary.
-
-use std::fmt::Write;
 
 use fmi_schema::fmi2::{
     BaseUnit, Boolean, Category, CoSimulation, DefaultExperiment, Integer, LogCategories,
@@ -241,72 +239,4 @@ fn document(info: &ModelInfo, table: &Table, guid: String) -> ModelDescription {
         model_structure: Some(model_structure(table)),
         ..ModelDescription::default()
     }
-}
-
-/// Escapes text for HTML.
-pub fn escape(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            c => out.push(c),
-        }
-    }
-    out
-}
-
-fn start_text(start: &Start) -> String {
-    match start {
-        Start::Real(Some(x)) => format!("{x:?}"),
-        Start::Integer(Some(i)) => i.to_string(),
-        Start::Boolean(Some(b)) => b.to_string(),
-        Start::String(Some(s)) => s.clone(),
-        _ => String::new(),
-    }
-}
-
-/// documentation/index.html of model `M`: its variables, units and defaults.
-pub fn documentation<M: Model>() -> Result<String, DeclareError> {
-    let table = table_of::<M>()?;
-    let info = M::INFO;
-    let mut h = String::new();
-    // Writing into a String cannot fail; the results are ignored on purpose.
-    let _ = writeln!(
-        h,
-        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{0}</title>\
-         <style>body{{font-family:sans-serif}}td,th{{padding:2px 8px;text-align:left}}</style>\
-         </head><body>\n<h1>{0}</h1>\n<p>{1}</p>\n<p>FMI 2.0 co-simulation, version {2}, \
-         GUID {3}; default step {4} s.</p>",
-        escape(info.model_name),
-        escape(info.description),
-        escape(info.version),
-        escape(&guid(&info, &table)?),
-        info.default_step
-    );
-    let _ = writeln!(
-        h,
-        "<table>\n<tr><th>name</th><th>causality</th><th>variability</th><th>type</th>\
-         <th>unit</th><th>start</th><th>description</th></tr>"
-    );
-    for v in table.variables() {
-        let cells = [
-            v.causality.as_str(),
-            v.variability.as_str(),
-            v.var_type().as_str(),
-            v.unit.unwrap_or(""),
-            &start_text(&v.start),
-            &v.description,
-        ];
-        let _ = write!(h, "<tr><td><code>{}</code></td>", escape(&v.name));
-        for c in cells {
-            let _ = write!(h, "<td>{}</td>", escape(c));
-        }
-        let _ = writeln!(h, "</tr>");
-    }
-    let _ = writeln!(h, "</table>\n</body></html>");
-    Ok(h)
 }

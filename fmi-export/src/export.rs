@@ -1,9 +1,12 @@
 //! [`export_fmu!`]: the 34 `#[no_mangle]` entry points of one FMU.
 
-/// Exports model `$model` as an FMI 2.0 co-simulation FMU: invoke once, in a `cdylib` crate.
+/// Exports model `$model` as an FMI 2.0 co-simulation FMU: invoke once, in a `cdylib` crate
+/// named after the model's `modelIdentifier`.
 ///
 /// Emits exactly the 34 functions of the FMI 2.0 headers' common and co-simulation parts, each
-/// a one-line forwarder into [`crate::ffi`].
+/// a one-line forwarder into [`crate::ffi`], and, for the crate's tests only, the check of its
+/// committed model description ([`crate::committed`]): packaging reads that file, so every FMU
+/// gets the check by being exported, and the library exports nothing else.
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
@@ -48,6 +51,17 @@ macro_rules! export_fmu {
                 fn fmi2GetIntegerStatus(c: Component, k: c_int, v: *mut c_int) -> FmiStatus = get_integer_status;
                 fn fmi2GetBooleanStatus(c: Component, k: c_int, v: *mut FmiBoolean) -> FmiStatus = get_boolean_status;
                 fn fmi2GetStringStatus(c: Component, k: c_int, v: *mut *const c_char) -> FmiStatus = get_string_status;
+            }
+        }
+
+        #[cfg(test)]
+        mod committed_model_description {
+            #[test]
+            fn committed_model_description_matches_the_code() {
+                let dir = ::std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+                if let Err(e) = $crate::committed::check::<$model>(env!("CARGO_CRATE_NAME"), dir) {
+                    panic!("{e}");
+                }
             }
         }
     };

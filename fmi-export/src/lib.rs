@@ -4,8 +4,9 @@
 //! [`Model`] trait and call [`export_fmu!`] once in a `cdylib` crate. Everything FMI-specific
 //! lives here: the state machine ([`Instance`], with the allowed-call table in [`rules`]), the
 //! value store, the variable table that also writes the model description and the GUID
-//! ([`description`], through `fmi-schema`'s serde structures), and the C ABI ([`ffi`], the only
-//! `unsafe` code of the FMUs).
+//! ([`description`], through `fmi-schema`'s serde structures), the check of each FMU's
+//! committed copy of that description, which packaging reads ([`committed`]), and the C ABI
+//! ([`ffi`], the only `unsafe` code of the FMUs).
 //!
 //! A model's variables are the fields of plain structs, each declared once, beside its field,
 //! by `#[derive(Variables)]` ([`fields`]). A minimal model:
@@ -77,6 +78,7 @@
 // The derive's code names this crate `::fmi_export`, also in this crate's own tests.
 extern crate self as fmi_export;
 
+pub mod committed;
 mod declare;
 pub mod description;
 mod export;

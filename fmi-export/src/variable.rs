@@ -2,7 +2,8 @@
 //!
 //! A model declares its variables once, through [`crate::Declare`], and receives typed handles. The
 //! same table then drives the value store, the get/set rules of the state machine, the model
-//! description, the HTML documentation and the GUID, so none of them can drift from the code.
+//! description (and through it the packaged HTML documentation) and the GUID, so none of them
+//! can drift from the code.
 
 use serde::{Deserialize, Serialize};
 

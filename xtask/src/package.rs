@@ -1,66 +1,33 @@
-//! Building, describing and zipping the FMUs.
+//! Building and zipping the FMUs and the printer system.
 
 use std::fs::{self, File};
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use anyhow::{bail, Context, Result};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
-use crate::fmus::{Fmu, FMUS};
-
-/// The workspace root (the parent of this crate).
-pub fn workspace_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .map(Path::to_path_buf)
-        .unwrap_or_else(|| PathBuf::from("."))
-}
-
-fn target_dir(root: &Path) -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root.join("target"))
-}
-
-/// Writes `modelDescription/<id>.xml` for every FMU, from its variable table.
-pub fn write_descriptions(root: &Path) -> Result<()> {
-    let dir = root.join("modelDescription");
-    fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
-    for f in FMUS {
-        let xml = f
-            .xml()
-            .with_context(|| format!("{}: variable table", f.id))?;
-        let path = dir.join(format!("{}.xml", f.id));
-        fs::write(&path, xml).with_context(|| format!("writing {}", path.display()))?;
-        println!("wrote {}", path.display());
-    }
-    let systems = root.join("systems");
-    fs::create_dir_all(&systems).with_context(|| format!("creating {}", systems.display()))?;
-    let ssd = systems.join("printer.ssd");
-    fs::write(&ssd, crate::system::printer_ssd()?)
-        .with_context(|| format!("writing {}", ssd.display()))?;
-    println!("wrote {}", ssd.display());
-    Ok(())
-}
+use crate::workspace::{cargo, Fmu, Workspace};
+use crate::{descriptions, documentation, system};
 
 /// `<out>/printer.ssp`: the system description with the FMUs it names as resources, and the
 /// scenarios (`systems/scenarios/*.ssv`) under `resources/scenarios/`.
-fn package_system(root: &Path, out: &Path) -> Result<PathBuf> {
+fn package_system(ws: &Workspace, out: &Path) -> Result<PathBuf> {
+    let ssd = system::path(ws);
+    let components = system::fmus(ws, &system::read(ws)?)?;
     let path = out.join("printer.ssp");
     let file = File::create(&path).with_context(|| format!("creating {}", path.display()))?;
     let mut zip = ZipWriter::new(file);
     let opts = SimpleFileOptions::default().compression_method(CompressionMethod::Stored);
     zip.start_file("SystemStructure.ssd", opts)?;
-    zip.write_all(&fs::read(root.join("systems").join("printer.ssd"))?)?;
+    zip.write_all(&fs::read(&ssd).with_context(|| format!("reading {}", ssd.display()))?)?;
     zip.add_directory("resources/", opts)?;
-    for f in FMUS.iter().filter(|f| f.component.is_some()) {
+    for f in components {
         zip.start_file(format!("resources/{}.fmu", f.id), opts)?;
         zip.write_all(&fs::read(out.join(format!("{}.fmu", f.id)))?)?;
     }
-    let scenarios = root.join("systems").join("scenarios");
+    let scenarios = ws.root.join("systems").join("scenarios");
     zip.add_directory("resources/scenarios/", opts)?;
     add_dir(&mut zip, &scenarios, "resources/scenarios/", opts)
         .with_context(|| format!("packaging {}", scenarios.display()))?;
@@ -68,12 +35,11 @@ fn package_system(root: &Path, out: &Path) -> Result<PathBuf> {
     Ok(path)
 }
 
-fn build_release(root: &Path) -> Result<()> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let mut cmd = Command::new(cargo);
-    cmd.current_dir(root).args(["build", "--release"]);
-    for f in FMUS {
-        cmd.args(["-p", f.package]);
+fn build_release(ws: &Workspace) -> Result<()> {
+    let mut cmd = cargo();
+    cmd.current_dir(&ws.root).args(["build", "--release"]);
+    for f in &ws.fmus {
+        cmd.args(["-p", &f.package]);
     }
     let status = cmd.status().context("running cargo build")?;
     if !status.success() {
@@ -103,14 +69,11 @@ fn add_dir(
     Ok(())
 }
 
-fn package_one(root: &Path, f: &Fmu, out: &Path) -> Result<PathBuf> {
-    let xml = f
-        .xml()
-        .with_context(|| format!("{}: variable table", f.id))?;
-    let doc = (f.doc)().with_context(|| format!("{}: variable table", f.id))?;
-    let lib = target_dir(root)
-        .join("release")
-        .join(format!("lib{}.so", f.id));
+fn package_one(ws: &Workspace, f: &Fmu, out: &Path) -> Result<PathBuf> {
+    let (xml, md) = descriptions::read(ws, &f.id)?;
+    let doc = documentation::html(&md)
+        .with_context(|| format!("{}", descriptions::path(ws, &f.id).display()))?;
+    let lib = ws.target.join("release").join(format!("lib{}.so", f.id));
     let binary = fs::read(&lib).with_context(|| format!("reading {}", lib.display()))?;
     let path = out.join(format!("{}.fmu", f.id));
     let file = File::create(&path).with_context(|| format!("creating {}", path.display()))?;
@@ -129,7 +92,7 @@ fn package_one(root: &Path, f: &Fmu, out: &Path) -> Result<PathBuf> {
     zip.start_file("documentation/index.html", opts)?;
     zip.write_all(doc.as_bytes())?;
     zip.add_directory("resources/", opts)?;
-    let resources = root.join(f.dir).join("resources");
+    let resources = f.dir.join("resources");
     if resources.is_dir() {
         add_dir(&mut zip, &resources, "resources/", opts)?;
     }
@@ -137,15 +100,22 @@ fn package_one(root: &Path, f: &Fmu, out: &Path) -> Result<PathBuf> {
     Ok(path)
 }
 
-/// Builds every FMU in release mode and writes `<out>/<id>.fmu`.
-pub fn package_all(root: &Path, out: &Path) -> Result<()> {
-    write_descriptions(root)?;
-    build_release(root)?;
+/// Brings the descriptions up to date, builds every FMU in release mode and writes
+/// `<out>/<id>.fmu` and `<out>/printer.ssp`.
+pub fn package_all(ws: &Workspace, out: &Path) -> Result<()> {
+    write_descriptions(ws)?;
+    build_release(ws)?;
     fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
-    for f in FMUS {
-        let path = package_one(root, f, out)?;
+    for f in &ws.fmus {
+        let path = package_one(ws, f, out)?;
         println!("packaged {}", path.display());
     }
-    println!("packaged {}", package_system(root, out)?.display());
+    println!("packaged {}", package_system(ws, out)?.display());
     Ok(())
+}
+
+/// Rewrites the model descriptions and completes the system file.
+pub fn write_descriptions(ws: &Workspace) -> Result<()> {
+    descriptions::update(ws)?;
+    system::write(ws)
 }
