@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use clap::{Parser, Subcommand, ValueEnum};
 use cosim::execution::Source;
 use cosim::master::{Algorithm, ParamSetting, VarRef};
+use printer_lab::campaign::CAMPAIGNS;
 use printer_lab::run::RunConfig;
 use printer_lab::scenario::{self, ScenarioChoice};
 use printer_lab::DEFAULT_SSP;
@@ -64,10 +65,8 @@ pub struct RunArgs {
     /// Master algorithm.
     #[arg(long, value_enum, default_value = "gauss-seidel")]
     pub algorithm: AlgorithmArg,
-    /// Named parameter set for the printer system (spiral-wind, spiral-calm, benchmark, none),
-    /// or an .ssv file of `COMP.VAR` parameters; default: spiral-wind for the default system,
-    /// none for --ssp or --fmu.
-    #[arg(long, value_name = "NAME|FILE")]
+    /// Named parameter set for the printer system, or an .ssv file of `COMP.VAR` parameters.
+    #[arg(long, value_name = "NAME|FILE", help = scenario_help())]
     pub scenario: Option<String>,
     /// Override a parameter or input start value, e.g. `--param Controller.speed=0.5`.
     #[arg(long = "param", value_name = "COMP.VAR=VALUE")]
@@ -83,7 +82,8 @@ pub struct RunArgs {
 /// `campaign`'s flags.
 #[derive(Debug, clap::Args)]
 pub struct CampaignArgs {
-    /// The campaign: quick or thesis.
+    /// The campaign's name.
+    #[arg(help = campaign_help())]
     pub name: String,
     /// Output directory for report.md and figures/.
     #[arg(long, value_name = "DIR", default_value = "report")]
@@ -94,6 +94,25 @@ pub struct CampaignArgs {
     /// The printer system.
     #[arg(long, value_name = "FILE", default_value = DEFAULT_SSP)]
     pub ssp: PathBuf,
+}
+
+/// `a, b, c`: the names a flag accepts, listed from the printer lab's own tables so that a
+/// new scenario or campaign needs no edit here.
+pub fn known(names: impl Iterator<Item = &'static str>) -> String {
+    names.collect::<Vec<_>>().join(", ")
+}
+
+fn scenario_help() -> String {
+    format!(
+        "Named parameter set for the printer system ({}), or an .ssv file of `COMP.VAR` \
+         parameters; default: {} for the default system, none for --ssp or --fmu.",
+        known(scenario::SCENARIOS.iter().map(|s| s.name)),
+        scenario::DEFAULT_SCENARIO
+    )
+}
+
+fn campaign_help() -> String {
+    format!("The campaign: {}.", known(CAMPAIGNS.iter().map(|c| c.name)))
 }
 
 /// A flag whose value is malformed.
@@ -161,7 +180,7 @@ impl RunArgs {
                 value: name.to_string(),
                 message: format!(
                     "unknown scenario; known: {}",
-                    scenario::SCENARIOS.iter().map(|s| s.name).collect::<Vec<_>>().join(", ")
+                    known(scenario::SCENARIOS.iter().map(|s| s.name))
                 ),
             })?),
             None if default_system => ScenarioChoice::parse(scenario::DEFAULT_SCENARIO),

@@ -98,11 +98,7 @@ fn campaign(args: CampaignArgs) -> anyhow::Result<ExitCode> {
         value: args.name.clone(),
         message: format!(
             "unknown campaign; known: {}",
-            CAMPAIGNS
-                .iter()
-                .map(|c| c.name)
-                .collect::<Vec<_>>()
-                .join(", ")
+            cli::known(CAMPAIGNS.iter().map(|c| c.name))
         ),
     })?;
     let cancel = cancel_on_ctrl_c()?;

@@ -341,7 +341,9 @@ def common_columns(a, b):
 
 # ------------------------------------------------------- FMI cross-check folders (fmi-cross-check)
 
-FMU_OF = {"Coarse": "CoarseStage", "Fine": "FineStage", "Controller": "Controller"}
+# The printer system's components and their FMUs, from the one file that lists them.
+SYSTEM = ROOT / "systems" / "printer.ssd"
+FMU_OF = {comp: pathlib.Path(source).stem for comp, source in read_system(SYSTEM)[0].items()}
 # The rules cap every file but the FMU at 1 MB, so the references hold the outputs a user
 # checks first (pose, tensions, commands, errors) over 5 s (1001 rows, full double precision).
 CROSS_CHECK_STOP = 5.0
@@ -402,7 +404,8 @@ def write_cross_check_repo(dest, run, ssd, stop=CROSS_CHECK_STOP):
     rows = round(stop / H) + 1
     assert len(run["time"]) >= rows
     out = {}
-    for comp, model in FMU_OF.items():
+    for comp, names in REFERENCE_OUTPUTS.items():
+        model = FMU_OF[comp]
         fmu = FMU_DIR / f"{model}.fmu"
         md = read_model_description(str(fmu))
         tool, version = md.generationTool.split()
@@ -412,7 +415,6 @@ def write_cross_check_repo(dest, run, ssd, stop=CROSS_CHECK_STOP):
         (d / f"{model}_ref.opt").write_text(f"StartTime,0.0\nStopTime,{stop!r}\nStepSize,{H!r}\nRelTol,1e-06\n")
         table = jacobi_input_table(run, comp, ssd, rows)
         write_csv(d / f"{model}_in.csv", table.dtype.names, [table[n] for n in table.dtype.names])
-        names = REFERENCE_OUTPUTS[comp]
         write_csv(d / f"{model}_ref.csv", ["time", *names],
                   [np.arange(rows) * H] + [run[f"{comp}.{n}"][:rows] for n in names])
         params = PARAMS.get(comp, {})

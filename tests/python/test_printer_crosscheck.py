@@ -339,7 +339,7 @@ def test_cross_check_folders_are_accepted_by_fmpys_vendor_repo_validator(ssd, ja
     print(p.stdout)
     assert p.returncode == 0, p.stdout + p.stderr
     assert "0 problems found" in p.stdout and "Validated 3 FMUs and 3 results" in p.stdout
-    for model in pt.FMU_OF.values():
+    for model in (pt.FMU_OF[comp] for comp in pt.REFERENCE_OUTPUTS):
         result = repo / "results/2.0/cs/linux64/FMPy" / fmpy.__version__ / "fmi-export/0.1.0" / model
         assert (result / "passed").exists() and (result / f"{model}_out.csv").exists()
     # The band test lets 10 % of the samples out of a 10 % band; ours is the tolerance above.

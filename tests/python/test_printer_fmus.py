@@ -1,4 +1,4 @@
-"""The three printer FMUs seen from outside: fmpy validates and simulates each one alone, and
+"""The printer FMUs seen from outside: fmpy validates and simulates each one alone, and
 the orchestrator runs them together from the shipped SSP file.
 """
 
@@ -13,9 +13,11 @@ from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
 from conftest import FMU_DIR, ROOT, fmu_path
+from printer_tools import FMU_OF
 from test_fixture import FMI2_FUNCTIONS
 
-PRINTER = ["CoarseStage", "FineStage", "Controller"]
+# Every FMU of the printer system, so that one added to systems/printer.ssd is checked too.
+PRINTER = list(FMU_OF.values())
 
 
 @pytest.mark.parametrize("name", PRINTER)
