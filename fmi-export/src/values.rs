@@ -63,36 +63,27 @@ impl Values {
     }
 }
 
-impl Index<RealRef> for Values {
-    type Output = f64;
-    fn index(&self, h: RealRef) -> &f64 {
-        &self.real[h.slot as usize]
-    }
+/// `values[handle]` for a handle type, its value type and its store.
+macro_rules! index {
+    ($($handle:ty => $value:ty, $store:ident;)*) => {
+        $(
+            impl Index<$handle> for Values {
+                type Output = $value;
+                fn index(&self, h: $handle) -> &$value {
+                    &self.$store[h.slot as usize]
+                }
+            }
+            impl IndexMut<$handle> for Values {
+                fn index_mut(&mut self, h: $handle) -> &mut $value {
+                    &mut self.$store[h.slot as usize]
+                }
+            }
+        )*
+    };
 }
-impl IndexMut<RealRef> for Values {
-    fn index_mut(&mut self, h: RealRef) -> &mut f64 {
-        &mut self.real[h.slot as usize]
-    }
-}
-impl Index<IntRef> for Values {
-    type Output = i32;
-    fn index(&self, h: IntRef) -> &i32 {
-        &self.integer[h.slot as usize]
-    }
-}
-impl IndexMut<IntRef> for Values {
-    fn index_mut(&mut self, h: IntRef) -> &mut i32 {
-        &mut self.integer[h.slot as usize]
-    }
-}
-impl Index<BoolRef> for Values {
-    type Output = bool;
-    fn index(&self, h: BoolRef) -> &bool {
-        &self.boolean[h.slot as usize]
-    }
-}
-impl IndexMut<BoolRef> for Values {
-    fn index_mut(&mut self, h: BoolRef) -> &mut bool {
-        &mut self.boolean[h.slot as usize]
-    }
+
+index! {
+    RealRef => f64, real;
+    IntRef => i32, integer;
+    BoolRef => bool, boolean;
 }

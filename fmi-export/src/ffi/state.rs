@@ -5,7 +5,7 @@ use std::ffi::{c_char, c_int};
 
 use super::{slice, slice_mut, with, Component, FmiBoolean, FmiStatus, FmuState, StateBox};
 use super::{ValueReference, STATE_MAGIC};
-use crate::instance::Status;
+use crate::instance::{Instance, Snapshot, Status};
 use crate::model::Model;
 
 /// # Safety
@@ -17,6 +17,26 @@ unsafe fn state_ref<'a, M: Model>(s: FmuState) -> Option<&'a StateBox<M>> {
     // SAFETY: per the contract s points to a StateBox<M>; the magic catches foreign pointers.
     let b = unsafe { &*(s as *const StateBox<M>) };
     (b.magic == STATE_MAGIC).then_some(b)
+}
+
+/// Stores `snapshot` in `*state`: over the state there if it is one of this FMU's, else in a
+/// new one.
+///
+/// # Safety
+/// `state` is writable; `*state` is null or a state made by this module for model `M`.
+unsafe fn put<M: Model>(state: *mut FmuState, snapshot: Snapshot<M>) {
+    // SAFETY: per this function's contract.
+    unsafe {
+        if state_ref::<M>(*state).is_some() {
+            (*(*state as *mut StateBox<M>)).snapshot = snapshot;
+        } else {
+            let b = Box::new(StateBox {
+                magic: STATE_MAGIC,
+                snapshot,
+            });
+            *state = Box::into_raw(b) as FmuState;
+        }
+    }
 }
 
 /// `fmi2GetFMUstate`: a new state, or the given one overwritten.
@@ -37,21 +57,12 @@ pub unsafe extern "C" fn get_fmu_state<M: Model>(c: Component, state: *mut FmuSt
                 Ok(s) => s,
                 Err(s) => return s,
             };
-            let old = *state;
-            if !old.is_null() {
-                if state_ref::<M>(old).is_none() {
-                    return comp
-                        .instance
-                        .error("fmi2GetFMUstate: not a state of this FMU");
-                }
-                (*(old as *mut StateBox<M>)).snapshot = snapshot;
-            } else {
-                let b = Box::new(StateBox {
-                    magic: STATE_MAGIC,
-                    snapshot,
-                });
-                *state = Box::into_raw(b) as FmuState;
+            if !(*state).is_null() && state_ref::<M>(*state).is_none() {
+                return comp
+                    .instance
+                    .error("fmi2GetFMUstate: not a state of this FMU");
             }
+            put(state, snapshot);
             Status::Ok
         })
     }
@@ -198,15 +209,7 @@ pub unsafe extern "C" fn deserialize_fmu_state<M: Model>(
                 Ok(s) => s,
                 Err(s) => return s,
             };
-            if !(*state).is_null() && state_ref::<M>(*state).is_some() {
-                (*(*state as *mut StateBox<M>)).snapshot = snapshot;
-            } else {
-                let b = Box::new(StateBox {
-                    magic: STATE_MAGIC,
-                    snapshot,
-                });
-                *state = Box::into_raw(b) as FmuState;
-            }
+            put(state, snapshot);
             Status::Ok
         })
     }
@@ -335,6 +338,35 @@ pub unsafe extern "C" fn get_string_status<M: Model>(
 const LAST_SUCCESSFUL_TIME: c_int = 2;
 const TERMINATED: c_int = 3;
 
+/// A status query `f` that answers only `kind == known`, with `answer`.
+///
+/// # Safety
+/// `c` per the FMI contract; `value` is null or writable.
+unsafe fn status<M: Model, T>(
+    c: Component,
+    f: &str,
+    (kind, known): (c_int, c_int),
+    value: *mut T,
+    answer: impl FnOnce(&Instance<M>) -> T,
+) -> FmiStatus {
+    // SAFETY: per this function's contract; `value` is checked for null.
+    unsafe {
+        with::<M>(c, f, |comp| {
+            let i = &mut comp.instance;
+            if !i.allowed(f) {
+                return Status::Error;
+            }
+            if kind != known || value.is_null() {
+                return i.error(&format!(
+                    "{f}: status kind {kind} or its pointer is invalid"
+                ));
+            }
+            *value = answer(i);
+            Status::Ok
+        })
+    }
+}
+
 /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` is the current communication point.
 ///
 /// # Safety
@@ -344,23 +376,9 @@ pub unsafe extern "C" fn get_real_status<M: Model>(
     kind: c_int,
     value: *mut f64,
 ) -> FmiStatus {
-    let f = "fmi2GetRealStatus";
+    let known = (kind, LAST_SUCCESSFUL_TIME);
     // SAFETY: per the FMI contract.
-    unsafe {
-        with::<M>(c, f, |comp| {
-            let i = &mut comp.instance;
-            if !i.allowed(f) {
-                return Status::Error;
-            }
-            if kind != LAST_SUCCESSFUL_TIME || value.is_null() {
-                return i.error(&format!(
-                    "{f}: status kind {kind} or its pointer is invalid"
-                ));
-            }
-            *value = i.time();
-            Status::Ok
-        })
-    }
+    unsafe { status::<M, _>(c, "fmi2GetRealStatus", known, value, Instance::time) }
 }
 
 /// `fmi2GetBooleanStatus`: `fmi2Terminated` is always false (the model never ends a run).
@@ -372,21 +390,7 @@ pub unsafe extern "C" fn get_boolean_status<M: Model>(
     kind: c_int,
     value: *mut FmiBoolean,
 ) -> FmiStatus {
-    let f = "fmi2GetBooleanStatus";
+    let known = (kind, TERMINATED);
     // SAFETY: per the FMI contract.
-    unsafe {
-        with::<M>(c, f, |comp| {
-            let i = &mut comp.instance;
-            if !i.allowed(f) {
-                return Status::Error;
-            }
-            if kind != TERMINATED || value.is_null() {
-                return i.error(&format!(
-                    "{f}: status kind {kind} or its pointer is invalid"
-                ));
-            }
-            *value = 0;
-            Status::Ok
-        })
-    }
+    unsafe { status::<M, _>(c, "fmi2GetBooleanStatus", known, value, |_| 0) }
 }

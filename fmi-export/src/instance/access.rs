@@ -37,7 +37,7 @@ impl<M: Model> Instance<M> {
     fn settable(&mut self, f: &str, vr: u32, v: &Slot) -> Result<(), Status> {
         let ok = match v.causality {
             Causality::Input => true,
-            Causality::Parameter => match self.mode {
+            Causality::Parameter => match self.state.mode {
                 Mode::Instantiated | Mode::InitializationMode => true,
                 _ => v.variability == Variability::Tunable,
             },
@@ -72,9 +72,12 @@ impl<M: Model> Instance<M> {
     }
 
     fn after_set(&mut self) {
-        self.dirty = true;
-        if matches!(self.mode, Mode::Instantiated | Mode::InitializationMode) {
-            self.needs_init = true;
+        self.state.dirty = true;
+        if matches!(
+            self.state.mode,
+            Mode::Instantiated | Mode::InitializationMode
+        ) {
+            self.state.needs_init = true;
         }
     }
 
@@ -92,7 +95,7 @@ impl<M: Model> Instance<M> {
         }
         for (vr, o) in vrs.iter().zip(out.iter_mut()) {
             match self.lookup(f, *vr, ty) {
-                Ok(v) => *o = load(&self.values, v.slot),
+                Ok(v) => *o = load(&self.state.values, v.slot),
                 Err(s) => return s,
             }
         }
@@ -127,7 +130,7 @@ impl<M: Model> Instance<M> {
         }
         Ok(slots
             .into_iter()
-            .map(|s| self.values.string[s].as_str())
+            .map(|s| self.state.values.string[s].as_str())
             .collect())
     }
 
@@ -159,7 +162,7 @@ impl<M: Model> Instance<M> {
         }
         for (vr, x) in vrs.iter().zip(vals) {
             if let Some(v) = self.table.get(*vr) {
-                store(&mut self.values, v.slot, *x);
+                store(&mut self.state.values, v.slot, *x);
             }
         }
         self.after_set();

@@ -26,7 +26,8 @@ struct Slot {
     range: Option<(f64, f64)>,
 }
 
-/// A saved FMU state (`fmi2FMUstate`): everything needed to continue bit for bit.
+/// A saved FMU state (`fmi2FMUstate`): everything needed to continue bit for bit, which is
+/// also the part of an [`Instance`] that saving and restoring replace.
 #[derive(Clone, serde::Serialize, serde::Deserialize)]
 pub struct Snapshot<M> {
     guid: String,
@@ -41,14 +42,8 @@ pub struct Snapshot<M> {
 /// One instance of model `M` with its variable table, values and FMI state.
 pub struct Instance<M: Model> {
     name: String,
-    guid: String,
     table: Table,
-    model: M,
-    values: Values,
-    time: f64,
-    mode: Mode,
-    needs_init: bool,
-    dirty: bool,
+    state: Snapshot<M>,
     debug: bool,
     sink: Box<dyn LogSink>,
     resources: Option<PathBuf>,
@@ -60,6 +55,21 @@ fn fresh<M: Model>() -> Result<(M, Table, String), String> {
     let table = d.finish().map_err(|e| e.to_string())?;
     let guid = description::guid(&M::INFO, &table).map_err(|e| e.to_string())?;
     Ok((model, table, guid))
+}
+
+impl<M> Snapshot<M> {
+    /// The state of a freshly instantiated model: its start values, before initialization.
+    fn fresh(guid: String, model: M, table: &Table) -> Self {
+        Snapshot {
+            guid,
+            model,
+            values: Values::from_table(table),
+            time: 0.0,
+            mode: Mode::Instantiated,
+            needs_init: true,
+            dirty: true,
+        }
+    }
 }
 
 impl<M: Model> Instance<M> {
@@ -74,14 +84,8 @@ impl<M: Model> Instance<M> {
         match fresh::<M>() {
             Ok((model, table, guid)) => Some(Instance {
                 name: name.to_string(),
-                guid,
-                values: Values::from_table(&table),
+                state: Snapshot::fresh(guid, model, &table),
                 table,
-                model,
-                time: 0.0,
-                mode: Mode::Instantiated,
-                needs_init: true,
-                dirty: true,
                 debug,
                 sink,
                 resources,
@@ -104,17 +108,17 @@ impl<M: Model> Instance<M> {
 
     /// The model's GUID, derived from its variable table.
     pub fn guid(&self) -> &str {
-        &self.guid
+        &self.state.guid
     }
 
     /// The current communication point.
     pub fn time(&self) -> f64 {
-        self.time
+        self.state.time
     }
 
     /// The current FMI state.
     pub fn mode(&self) -> Mode {
-        self.mode
+        self.state.mode
     }
 
     /// The variable table.
@@ -124,14 +128,14 @@ impl<M: Model> Instance<M> {
 
     /// The model, for in-process inspection.
     pub fn model(&self) -> &M {
-        &self.model
+        &self.state.model
     }
 
     /// Marks the instance unusable after a panic in the model (caught by the C layer).
     pub fn panicked(&mut self, f: &str, what: &str) -> Status {
         let msg = format!("{f}: internal error (panic: {what}); the instance is unusable");
         self.sink.log(LogLevel::Fatal, "logStatusFatal", &msg);
-        self.mode = Mode::Fatal;
+        self.state.mode = Mode::Fatal;
         Status::Fatal
     }
 
@@ -143,10 +147,10 @@ impl<M: Model> Instance<M> {
 
     /// Checks that function `f` may be called in the current state, logging if not.
     pub fn allowed(&mut self, f: &str) -> bool {
-        if rules::allowed(f, self.mode) {
+        if rules::allowed(f, self.state.mode) {
             return true;
         }
-        let msg = format!("{f}: not allowed in state {:?}", self.mode);
+        let msg = format!("{f}: not allowed in state {:?}", self.state.mode);
         self.error(&msg);
         false
     }
@@ -177,8 +181,8 @@ impl<M: Model> Instance<M> {
                 "fmi2SetupExperiment: start time {start} is not finite"
             ));
         }
-        self.time = start;
-        self.needs_init = true;
+        self.state.time = start;
+        self.state.needs_init = true;
         Status::Ok
     }
 
@@ -187,8 +191,8 @@ impl<M: Model> Instance<M> {
         if !self.allowed("fmi2EnterInitializationMode") {
             return Status::Error;
         }
-        self.mode = Mode::InitializationMode;
-        self.needs_init = true;
+        self.state.mode = Mode::InitializationMode;
+        self.state.needs_init = true;
         Status::Ok
     }
 
@@ -199,7 +203,7 @@ impl<M: Model> Instance<M> {
         }
         let status = self.update("fmi2ExitInitializationMode");
         if status <= Status::Warning {
-            self.mode = Mode::StepComplete;
+            self.state.mode = Mode::StepComplete;
         }
         status
     }
@@ -215,20 +219,20 @@ impl<M: Model> Instance<M> {
             ));
         }
         let tol = 1e-9 * t.abs().max(1.0);
-        if !t.is_finite() || (t - self.time).abs() > tol {
+        if !t.is_finite() || (t - self.state.time).abs() > tol {
             let msg = format!(
                 "fmi2DoStep: communication point {t} does not follow the last one ({})",
-                self.time
+                self.state.time
             );
             return self.error(&msg);
         }
         let mut cx = Context::new(self.sink.as_mut(), self.debug, self.resources.as_deref());
-        let result = self.model.step(t, h, &mut self.values, &mut cx);
+        let result = self.state.model.step(t, h, &mut self.state.values, &mut cx);
         let warned = cx.warned;
         match result {
             Ok(()) => {
-                self.time = t + h;
-                self.dirty = true;
+                self.state.time = t + h;
+                self.state.dirty = true;
                 if warned {
                     Status::Warning
                 } else {
@@ -244,7 +248,7 @@ impl<M: Model> Instance<M> {
         if !self.allowed("fmi2Terminate") {
             return Status::Error;
         }
-        self.mode = Mode::Terminated;
+        self.state.mode = Mode::Terminated;
         Status::Ok
     }
 
@@ -254,14 +258,9 @@ impl<M: Model> Instance<M> {
             return Status::Error;
         }
         match fresh::<M>() {
-            Ok((model, table, _)) => {
-                self.values = Values::from_table(&table);
-                self.model = model;
+            Ok((model, table, guid)) => {
+                self.state = Snapshot::fresh(guid, model, &table);
                 self.table = table;
-                self.time = 0.0;
-                self.mode = Mode::Instantiated;
-                self.needs_init = true;
-                self.dirty = true;
                 Status::Ok
             }
             Err(e) => self.fail("fmi2Reset", ModelError::fatal(e)),
@@ -275,30 +274,39 @@ impl<M: Model> Instance<M> {
         };
         self.sink
             .log(level, level.category(), &format!("{f}: {}", e.message));
-        self.mode = mode;
+        self.state.mode = mode;
         status
     }
 
     /// Brings calculated values up to date before a read (or the exit from initialization).
     fn update(&mut self, f: &str) -> Status {
-        let computing = matches!(self.mode, Mode::InitializationMode | Mode::StepComplete);
-        if !computing || !(self.dirty || self.needs_init) {
+        let computing = matches!(
+            self.state.mode,
+            Mode::InitializationMode | Mode::StepComplete
+        );
+        if !computing || !(self.state.dirty || self.state.needs_init) {
             return Status::Ok;
         }
-        let in_init = self.mode == Mode::InitializationMode;
+        let in_init = self.state.mode == Mode::InitializationMode;
         let mut cx = Context::new(self.sink.as_mut(), self.debug, self.resources.as_deref());
         let mut result = Ok(());
-        if in_init && self.needs_init {
-            result = self.model.initialize(self.time, &mut self.values, &mut cx);
+        if in_init && self.state.needs_init {
+            result = self
+                .state
+                .model
+                .initialize(self.state.time, &mut self.state.values, &mut cx);
         }
         if result.is_ok() {
-            result = self.model.outputs(self.time, &mut self.values, &mut cx);
+            result = self
+                .state
+                .model
+                .outputs(self.state.time, &mut self.state.values, &mut cx);
         }
         let warned = cx.warned;
         match result {
             Ok(()) => {
-                self.needs_init = false;
-                self.dirty = false;
+                self.state.needs_init = false;
+                self.state.dirty = false;
                 if warned {
                     Status::Warning
                 } else {
@@ -310,7 +318,7 @@ impl<M: Model> Instance<M> {
                 let msg = format!("{f}: {}", e.message);
                 self.error(&msg);
                 if e.severity == Severity::Fatal {
-                    self.mode = Mode::Fatal;
+                    self.state.mode = Mode::Fatal;
                     return Status::Fatal;
                 }
                 Status::Error

@@ -9,15 +9,7 @@ impl<M: Model> Instance<M> {
         if !self.allowed("fmi2GetFMUstate") {
             return Err(Status::Error);
         }
-        Ok(Snapshot {
-            guid: self.guid.clone(),
-            model: self.model.clone(),
-            values: self.values.clone(),
-            time: self.time,
-            mode: self.mode,
-            needs_init: self.needs_init,
-            dirty: self.dirty,
-        })
+        Ok(self.state.clone())
     }
 
     /// `fmi2SetFMUstate`.
@@ -25,15 +17,10 @@ impl<M: Model> Instance<M> {
         if !self.allowed("fmi2SetFMUstate") {
             return Status::Error;
         }
-        if s.guid != self.guid {
+        if s.guid != self.state.guid {
             return self.error("fmi2SetFMUstate: the state belongs to another FMU");
         }
-        self.model = s.model.clone();
-        self.values = s.values.clone();
-        self.time = s.time;
-        self.mode = s.mode;
-        self.needs_init = s.needs_init;
-        self.dirty = s.dirty;
+        self.state = s.clone();
         Status::Ok
     }
 
@@ -48,7 +35,7 @@ impl<M: Model> Instance<M> {
             return Err(Status::Error);
         }
         match postcard::from_bytes::<Snapshot<M>>(bytes) {
-            Ok(s) if s.guid == self.guid => Ok(s),
+            Ok(s) if s.guid == self.state.guid => Ok(s),
             Ok(_) => Err(self.error("fmi2DeSerializeFMUstate: the state belongs to another FMU")),
             Err(e) => Err(self.error(&format!("fmi2DeSerializeFMUstate: damaged state: {e}"))),
         }
