@@ -59,14 +59,8 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     /// Writes the outputs and other calculated variables from the state and the inputs.
     fn outputs(&mut self, time: f64, v: &mut Values, cx: &mut Context) -> Result<(), ModelError>;
 
-    /// Advances the state from `time` to `time + h` with the inputs in `v`.
-    fn step(
-        &mut self,
-        time: f64,
-        h: f64,
-        v: &mut Values,
-        cx: &mut Context,
-    ) -> Result<(), ModelError>;
+    /// Advances the state from `t` to `t + h` with the inputs in `v`.
+    fn step(&mut self, t: f64, h: f64, v: &mut Values, cx: &mut Context) -> Result<(), ModelError>;
 }
 
 /// How bad a model's failure is, mapped onto `fmi2Error` / `fmi2Fatal`.

@@ -11,7 +11,7 @@ use anyhow::{bail, Context, Result};
 use fmi_export::committed::{FOLDER, UPDATE};
 use fmi_schema::fmi2::ModelDescription;
 
-use crate::workspace::{cargo, Workspace};
+use crate::workspace::{cargo, output, Workspace};
 
 /// The test that `export_fmu!` generates in every export crate.
 const CHECK: &str = "committed_model_description";
@@ -43,17 +43,11 @@ pub fn update(ws: &Workspace) -> Result<()> {
     for f in &ws.fmus {
         cmd.args(["-p", &f.package]);
     }
-    let out = cmd
-        .args(["--", CHECK])
-        .stderr(Stdio::inherit())
-        .output()
-        .context("running the export crates' tests")?;
-    if !out.status.success() {
-        bail!(
-            "writing the model descriptions failed:\n{}",
-            String::from_utf8_lossy(&out.stdout).trim()
-        );
-    }
+    cmd.args(["--", CHECK]).stderr(Stdio::inherit());
+    output(
+        &mut cmd,
+        "writing the model descriptions (the export crates' tests)",
+    )?;
     for f in &ws.fmus {
         let path = path(ws, &f.id);
         if !path.is_file() {

@@ -70,24 +70,30 @@ pub fn cargo() -> Command {
     Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
 }
 
+/// Runs `cmd` and returns its standard output; on failure, says what failed with everything
+/// it printed that was not passed through.
+pub fn output(cmd: &mut Command, what: &str) -> Result<Vec<u8>> {
+    let out = cmd
+        .output()
+        .with_context(|| format!("{what}: cannot start"))?;
+    if !out.status.success() {
+        let text = |b: &[u8]| String::from_utf8_lossy(b).trim().to_string();
+        bail!("{what} failed:\n{}{}", text(&out.stdout), text(&out.stderr));
+    }
+    Ok(out.stdout)
+}
+
 impl Workspace {
     /// Reads the workspace that holds this crate.
     pub fn load() -> Result<Workspace> {
         let manifest = Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml");
-        let out = cargo()
-            .args(["metadata", "--format-version", "1", "--no-deps"])
+        let mut cmd = cargo();
+        cmd.args(["metadata", "--format-version", "1", "--no-deps"])
             .arg("--manifest-path")
-            .arg(&manifest)
-            .output()
-            .context("running cargo metadata")?;
-        if !out.status.success() {
-            bail!(
-                "cargo metadata failed: {}",
-                String::from_utf8_lossy(&out.stderr).trim()
-            );
-        }
+            .arg(&manifest);
+        let out = output(&mut cmd, "cargo metadata")?;
         let meta: Metadata =
-            serde_json::from_slice(&out.stdout).context("reading cargo metadata's output")?;
+            serde_json::from_slice(&out).context("reading cargo metadata's output")?;
         let mut fmus: Vec<Fmu> = meta.packages.iter().filter_map(fmu).collect();
         fmus.sort_by(|a, b| a.id.cmp(&b.id));
         if let Some(w) = fmus.windows(2).find(|w| w[0].id == w[1].id) {
