@@ -129,15 +129,21 @@ pub fn zoh(sys: &StateSpace, ts: f64) -> Result<StateSpace, DiscretizeError> {
 /// `e = r - y` (positive feedback on e, the sign convention of `hinf.rs`): the loop is stable
 /// iff it is < 1.
 pub fn loop_spectral_radius(gd: &StateSpace, kd: &StateSpace) -> Result<f64, EigenError> {
-    // With r = 0: e = -C xg, u = Ck xk + Dk e.
-    let (n, nk) = (gd.nstates(), kd.nstates());
+    spectral_radius(&loop_state_matrix(gd, kd))
+}
+
+/// The state matrix of the loop `u = K e`, `e = r - y`, `y = G u` around a plant `g` without
+/// feedthrough, states `(x_G, x_K)`: with r = 0, `e = -C x_G` and `u = Ck x_K + Dk e`. The
+/// same algebra holds for continuous and discrete models.
+pub fn loop_state_matrix(g: &StateSpace, k: &StateSpace) -> DMatrix<f64> {
+    let (n, nk) = (g.nstates(), k.nstates());
     let mut a = DMatrix::zeros(n + nk, n + nk);
     a.view_mut((0, 0), (n, n))
-        .copy_from(&(&gd.a - &gd.b * &kd.d * &gd.c));
-    a.view_mut((0, n), (n, nk)).copy_from(&(&gd.b * &kd.c));
-    a.view_mut((n, 0), (nk, n)).copy_from(&(-(&kd.b * &gd.c)));
-    a.view_mut((n, n), (nk, nk)).copy_from(&kd.a);
-    spectral_radius(&a)
+        .copy_from(&(&g.a - &g.b * &k.d * &g.c));
+    a.view_mut((0, n), (n, nk)).copy_from(&(&g.b * &k.c));
+    a.view_mut((n, 0), (nk, n)).copy_from(&(-(&k.b * &g.c)));
+    a.view_mut((n, n), (nk, nk)).copy_from(&k.a);
+    a
 }
 
 #[cfg(test)]

@@ -2,7 +2,7 @@
 //! limit, Parlett-Reinsch balancing of a state-space model, and a deterministic test generator.
 
 use crate::ss::StateSpace;
-use nalgebra::{Complex, DMatrix, Schur, SymmetricEigen};
+use nalgebra::{Complex, ComplexField, DMatrix, Schur, SymmetricEigen};
 use thiserror::Error;
 
 /// Failure of an eigenvalue computation.
@@ -62,10 +62,20 @@ pub fn spectral_radius(m: &DMatrix<f64>) -> Result<f64, EigenError> {
 }
 
 /// Largest singular value of a complex matrix, as the square root of the largest eigenvalue of
-/// the smaller Gram matrix (Hermitian QR iteration). nalgebra 0.35's SVD is not used: it
-/// returned factorizations with relative reconstruction errors of 1e-1 on some 22x22 matrices.
+/// the smaller Gram matrix (Hermitian QR iteration). nalgebra 0.35's SVD is not used: on some
+/// of the design's closed-loop matrices its factors do not reconstruct the matrix.
 /// Squaring costs nothing for the largest singular value (its relative accuracy stays ~eps).
 pub fn sigma_max_c(m: &DMatrix<Complex<f64>>) -> f64 {
+    gram_sigma_max(m)
+}
+
+/// Largest singular value of a real matrix (see [`sigma_max_c`]).
+pub fn sigma_max(m: &DMatrix<f64>) -> f64 {
+    gram_sigma_max(m)
+}
+
+/// [`sigma_max_c`] for real or complex entries (a real matrix's adjoint is its transpose).
+fn gram_sigma_max<T: ComplexField<RealField = f64>>(m: &DMatrix<T>) -> f64 {
     if m.is_empty() {
         return 0.0;
     }
@@ -73,19 +83,6 @@ pub fn sigma_max_c(m: &DMatrix<Complex<f64>>) -> f64 {
         m * m.adjoint()
     } else {
         m.adjoint() * m
-    };
-    SymmetricEigen::new(g).eigenvalues.max().max(0.0).sqrt()
-}
-
-/// Largest singular value of a real matrix (see [`sigma_max_c`]).
-pub fn sigma_max(m: &DMatrix<f64>) -> f64 {
-    if m.is_empty() {
-        return 0.0;
-    }
-    let g = if m.nrows() <= m.ncols() {
-        m * m.transpose()
-    } else {
-        m.transpose() * m
     };
     SymmetricEigen::new(g).eigenvalues.max().max(0.0).sqrt()
 }

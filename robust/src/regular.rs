@@ -28,6 +28,16 @@ fn complement(u: &DMatrix<f64>) -> DMatrix<f64> {
     DMatrix::from_fn(n, cols.len(), |i, j| eig.eigenvectors[(i, cols[j])])
 }
 
+/// `[U_perp U]`: the orthonormal columns of `u` completed to an orthogonal matrix, the
+/// complement first.
+fn completed(u: &DMatrix<f64>) -> DMatrix<f64> {
+    let (n, k) = u.shape();
+    let mut t = DMatrix::zeros(n, n);
+    t.view_mut((0, 0), (n, n - k)).copy_from(&complement(u));
+    t.view_mut((0, n - k), (n, k)).copy_from(u);
+    t
+}
+
 /// Normalizes D12 and D21, or names the assumption that fails.
 pub(crate) fn normalize(p: &GeneralizedPlant) -> Result<Normalized, SynthesisError> {
     let (nw, nu, nz, ny) = (p.nw, p.nu, p.nz, p.ny);
@@ -43,13 +53,7 @@ pub(crate) fn normalize(p: &GeneralizedPlant) -> Result<Normalized, SynthesisErr
     if nu > 0 && rank_deficient(&s12) {
         return Err(SynthesisError::D12RankDeficient { nz, nu, sv: s12 });
     }
-    let theta_z = {
-        let c = complement(&u12);
-        let mut t = DMatrix::zeros(nz, nz);
-        t.view_mut((0, 0), (nz, nz - nu)).copy_from(&c);
-        t.view_mut((0, nz - nu), (nz, nu)).copy_from(&u12);
-        t
-    };
+    let theta_z = completed(&u12);
     let inv_diag = |s: &[f64]| {
         DMatrix::from_diagonal(&DVector::from_iterator(s.len(), s.iter().map(|v| 1.0 / v)))
     };
@@ -59,13 +63,7 @@ pub(crate) fn normalize(p: &GeneralizedPlant) -> Result<Normalized, SynthesisErr
     if ny > 0 && rank_deficient(&s21) {
         return Err(SynthesisError::D21RankDeficient { ny, nw, sv: s21 });
     }
-    let theta_w = {
-        let c = complement(&v21);
-        let mut t = DMatrix::zeros(nw, nw);
-        t.view_mut((0, 0), (nw, nw - ny)).copy_from(&c);
-        t.view_mut((0, nw - ny), (nw, ny)).copy_from(&v21);
-        t
-    };
+    let theta_w = completed(&v21);
     let ty = inv_diag(&s21) * u21.transpose();
     let b = {
         let mut b = DMatrix::zeros(p.sys.nstates(), nw + nu);

@@ -84,22 +84,32 @@ fn residual_with_floor(
     }
 }
 
-/// One scaled Newton sign step; returns `(c Z + (c Z)^-1)/2` and the scale c, with
-/// c = |det Z|^(-1/N) (determinantal scaling, Byers 1987), computed from the LU factors in
-/// logarithms so that large plants do not overflow.
-fn sign_step(z: &DMatrix<f64>, scale: bool) -> Result<(DMatrix<f64>, f64), RiccatiError> {
+/// The inverse of a sign-iteration iterate Z and its scale c = |det Z|^(-1/N) (determinantal
+/// scaling, Byers 1987; 1 when `scale` is off), computed from the LU factors in logarithms so
+/// that large plants do not overflow. `what` names the iterate in the error.
+fn scaled_inverse(
+    z: &DMatrix<f64>,
+    scale: bool,
+    what: &str,
+) -> Result<(DMatrix<f64>, f64), RiccatiError> {
     let n = z.nrows();
     let lu = z.clone().lu();
     let u = lu.u();
     let logdet: f64 = (0..n).map(|i| u[(i, i)].abs().ln()).sum();
     let inv = lu
         .try_inverse()
-        .ok_or_else(|| RiccatiError::ImaginaryAxis("singular iterate".into()))?;
+        .ok_or_else(|| RiccatiError::ImaginaryAxis(format!("singular {what}")))?;
     let c = if scale {
         (-logdet / n as f64).exp()
     } else {
         1.0
     };
+    Ok((inv, c))
+}
+
+/// One scaled Newton sign step; returns `(c Z + (c Z)^-1)/2` and the scale c.
+fn sign_step(z: &DMatrix<f64>, scale: bool) -> Result<(DMatrix<f64>, f64), RiccatiError> {
+    let (inv, c) = scaled_inverse(z, scale, "iterate")?;
     if !c.is_finite() || inv.iter().any(|v| !v.is_finite()) {
         return Err(RiccatiError::ImaginaryAxis("non-finite iterate".into()));
     }
@@ -150,17 +160,7 @@ pub fn lyap(f: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<DMatrix<f64>, RiccatiE
     let mut qk = q.clone();
     let mut scale = true;
     for _ in 0..100 {
-        let lu = fk.clone().lu();
-        let u = lu.u();
-        let logdet: f64 = (0..n).map(|i| u[(i, i)].abs().ln()).sum();
-        let inv = lu
-            .try_inverse()
-            .ok_or_else(|| RiccatiError::ImaginaryAxis("singular Lyapunov iterate".into()))?;
-        let c = if scale {
-            (-logdet / n as f64).exp()
-        } else {
-            1.0
-        };
+        let (inv, c) = scaled_inverse(&fk, scale, "Lyapunov iterate")?;
         let fnext = (&fk * c + &inv / c) * 0.5;
         qk = (&qk * c + inv.transpose() * &qk * &inv / c) * 0.5;
         let change = (&fnext - &fk).norm() / fnext.norm();

@@ -1,6 +1,7 @@
 //! The nominal loop: S and T, and its NS and NP figures, sensitivity peak and bandwidth.
 
 use super::Weights;
+use crate::discretize::loop_state_matrix;
 use crate::norm::{hinf_norm, NormError};
 use crate::ss::StateSpace;
 use crate::weights::series;
@@ -10,12 +11,7 @@ use nalgebra::DMatrix;
 /// `e = r - y`, `u = K e`, `y = G u` for a strictly proper G (Skogestad-Postlethwaite eq. (2.19)).
 pub fn loop_maps(g: &StateSpace, k: &StateSpace) -> (StateSpace, StateSpace) {
     let (n, nk, p) = (g.nstates(), k.nstates(), g.noutputs());
-    let mut a = DMatrix::zeros(n + nk, n + nk);
-    a.view_mut((0, 0), (n, n))
-        .copy_from(&(&g.a - &g.b * &k.d * &g.c));
-    a.view_mut((0, n), (n, nk)).copy_from(&(&g.b * &k.c));
-    a.view_mut((n, 0), (nk, n)).copy_from(&(-(&k.b * &g.c)));
-    a.view_mut((n, n), (nk, nk)).copy_from(&k.a);
+    let a = loop_state_matrix(g, k);
     let mut b = DMatrix::zeros(n + nk, p);
     b.view_mut((0, 0), (n, p)).copy_from(&(&g.b * &k.d));
     b.view_mut((n, 0), (nk, p)).copy_from(&k.b);
