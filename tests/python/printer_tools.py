@@ -3,7 +3,7 @@ but the FMUs and the project's SSP file, and read every result into the same sha
 
 - the orchestrator (`orchestrator run --ssp ... --algorithm jacobi|gauss-seidel`), from its CSV;
 - libcosim (libcosimpy), which reads the same SystemStructure.ssd itself;
-- `JacobiMaster` / `run_fmpy_master`, a master written here over fmpy's low-level `FMU2Slave`.
+- `run_fmpy_master` (with its `Slave`), a master written here over fmpy's low-level `FMU2Slave`.
 
 Results are dicts {"time": seconds, "Comp.var": array}, one row per communication point
 (t = 0 after initialization, then the end of every step), so any two can be compared column by
@@ -31,9 +31,9 @@ SSP = FMU_DIR / "printer.ssp"
 H = 0.005  # the system's communication step (the SSD's OSP annotation says the same)
 COMPONENTS = ["Coarse", "Fine", "Controller"]  # declaration order in the SSD
 
-# The spiral at 0.3 m/s with the seeded turbulence, H-infinity off (its design file does not
-# exist yet), every other controller at its default (on). Given to every tool explicitly: the
-# orchestrator's scenarios exist only in the orchestrator.
+# The spiral at 0.3 m/s with the seeded turbulence, H-infinity off (the Controller's default),
+# every other controller at its default (on). Given to every tool explicitly, the same way
+# (SSD ParameterBindings or flags), rather than as one of the printer lab's scenarios.
 PARAMS = {
     "Controller": {"trajectory": "spiral", "speed": 0.3, "enable_hinf": False},
     # Every anchor misaligned, so the Controller's anchor identification (identify_anchors, on

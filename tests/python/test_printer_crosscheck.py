@@ -1,10 +1,10 @@
-"""The printer system in third-party tools (issue 8): libcosim and fmpy run the project's three
-FMUs and its SSP file, and give the orchestrator's results.
+"""The printer system in third-party tools: libcosim and fmpy run the project's three FMUs and
+its SSP file, and give the orchestrator's results.
 
 Settings, the same in every tool: the spiral at 0.3 m/s with the seeded turbulence
 (Controller.trajectory = "spiral", Controller.speed = 0.3, Coarse.wind_mode = "model"),
-H-infinity off (its design file does not exist yet), the other controllers at their default
-(on), 5 ms, 60 s (12 000 steps). They are written into the shipped SystemStructure.ssd as SSP
+H-infinity off (the Controller's default), the other controllers at their default (on), 5 ms,
+60 s (12 000 steps). They are written into the shipped SystemStructure.ssd as SSP
 ParameterBindings, so libcosim and the orchestrator read the same file.
 
 1. libcosim (`CosimExecution.from_ssp_file`) runs that SSD; every common output agrees with
@@ -20,8 +20,8 @@ ParameterBindings, so libcosim and the orchestrator read the same file.
 5. FMI cross-check folders (modelica/fmi-cross-check layout) generated from the Jacobi run pass
    `python -m fmpy.cross_check.validate_vendor_repo`, which also fails a broken one.
 
-The whole file takes about 20 s (every system run is the full 60 s; the orchestrator does 60 s
-in 0.6 s, libcosim and the fmpy master in about 1 s; the cross-check folders hold 5 s).
+Every system run is the full 60 s; the cross-check folders hold 5 s. What each comparison
+measures is printed (`pytest -s`) and recorded in docs/third-party-tools.md, section 4.
 """
 
 import numpy as np
@@ -38,19 +38,13 @@ N = round(STOP / pt.H) + 1  # rows: t = 0 and the end of each of the 12 000 step
 #
 # Why this scale: the bugs a cross-check must catch (a row recorded one step early or late, an
 # input from the wrong step, a connection lagging by one step, a parameter not applied) move a
-# signal by about one step's change or more, whatever its unit; measured below, Gauss-Seidel
-# against Jacobi (which differ only in which connections lag one step) is 0.18 to 340 step
-# changes on every closed-loop output. What the masters may differ by is rounding: libcosim and
-# fmpy step by t(n+1) - t(n) (integer nanoseconds, resp. (n+1) h - n h), up to 7e-15 s off the
-# orchestrator's exact h. Measured over the 60 s: at most 4.5e-10 of a step's change up to
-# t = 50.7 s; then z_A, which had been equal to the last bit, differs by ulps (6.4e-15 m at
-# most, 29 ulps of 1.5 m), and through the stiff crane cable (3.8 MN/m: one ulp of z_A is 8e-10 N)
-# so do crane_tension (2.7e-8 N of 2500 N) and vz_A (8e-13 m/s). These three barely move (z_A by
-# 1e-9 m per step), so in units of their step change they are the worst columns: 6.2e-6, 5.6e-6,
-# 4.3e-6; every other column stays below 3.1e-9. (With the misaligned anchors of pt.PARAMS and
-# their identification the worst libcosim column is the pre-tension on the identified anchors,
-# 5.4e-6.)
-# 1e-4 is 16 times the worst measured residual and 1800 times below the smallest lag.
+# signal by about one step's change or more, whatever its unit, as Gauss-Seidel against Jacobi
+# shows (they differ only in which connections lag one step). What the masters may differ by is
+# rounding: libcosim and fmpy step by t(n+1) - t(n) (integer nanoseconds, resp. (n+1) h - n h),
+# a few ulps off the orchestrator's exact h. The columns that barely move per step show that
+# rounding most in units of their step change: the crane's vertical mode (z_A, and through the
+# stiff crane cable crane_tension and vz_A). The tolerance sits orders of magnitude above that
+# rounding and orders below the smallest lag, both measured in docs/third-party-tools.md.
 # A column that never changes (H-infinity off, deflection off) must agree exactly.
 TOL = 1e-4
 
@@ -118,9 +112,9 @@ def test_the_bindings_written_for_libcosim_are_the_orchestrators_param_flags(ssd
     assert list(flags) == list(jacobi)
     assert all(np.array_equal(flags[c], jacobi[c]) for c in jacobi)
     # and every setting took effect: the spiral at 0.3 m/s (path length 0.3 m/s x 60 s less the
-    # ramp-in: 17.86 m; the default 0.1 m/s would give a third), the turbulence (zero when off),
+    # ramp-in; the default 0.1 m/s would give a third), the turbulence (zero when off),
     # H-infinity off, the PI and feed-forward on, the unit tracking within 5 mm on the misaligned
-    # anchors (measured 4.1 mm, in the first seconds while the identification converges).
+    # anchors (its largest error is in the first seconds, while the identification converges).
     path = np.sum(np.hypot(np.diff(jacobi["Controller.x_ref"]), np.diff(jacobi["Controller.y_ref"])))
     assert 17.5 < path < 18.0, path
     assert np.max(np.hypot(jacobi["Coarse.F_wind_x"], jacobi["Coarse.F_wind_y"])) > 50.0
@@ -192,7 +186,7 @@ def test_fmpy_master_gives_orchestrator_jacobi_bit_for_bit(ssd, jacobi):
 def test_a_one_step_lag_is_far_outside_the_tolerance(jacobi, gauss_seidel):
     # Gauss-Seidel is Jacobi with the plants' outputs reaching the Fine stage and the
     # Controller one step earlier: the size of a one-step-lag bug. On every output of the
-    # closed loop it is at least 0.18 of a step's change (1800 TOL); the open-loop ones
+    # closed loop it is more than a thousand times the tolerance; the open-loop ones
     # (reference, wind, H-infinity off, deflection off) are identical.
     # The identified anchor offsets, and the pre-tension computed on them, jump by the
     # misalignment in the first step (the identification's calibration at rest), and that jump
@@ -213,9 +207,8 @@ def test_a_one_step_lag_is_far_outside_the_tolerance(jacobi, gauss_seidel):
 def test_a_missed_parameter_is_far_outside_the_tolerance(jacobi, work):
     # libcosim on the SSD without the Coarse binding (wind_mode stays "off"): the check fails
     # on the wind and on everything the wind moves, even where the controllers compensate it
-    # well. Measured, in one-step changes: F_wind 48, tau_ff 1.7, x_A 1.8, and the nozzle x_B,
-    # which the fine stage holds on the track, 0.051 (510 TOL). (Without the Coarse binding the
-    # anchors are also aligned, so the identification finds other anchors as well.)
+    # well, as on the nozzle x_B, which the fine stage holds on the track. (Without the Coarse
+    # binding the anchors are also aligned, so the identification finds other anchors as well.)
     calm = dict(pt.PARAMS)
     del calm["Coarse"]
     res, _ = pt.run_libcosim(pt.write_system(work / "no-wind", calm), STOP)
@@ -294,8 +287,8 @@ def test_each_fmu_alone_in_fmpy_with_recorded_inputs(component, algorithm, ssd, 
     # Every output, the Controller's feedthrough outputs (tau, f, e_A, e_B) included: fmpy
     # records them after the step, computed with the inputs applied at the step's start, which
     # is what the orchestrator recorded too (the input table says which inputs those were).
-    # Residual: fmpy's step sizes (n+1) h - n h, as for libcosim (measured up to 6.2e-6, again
-    # Coarse's crane_tension, z_A, vz_A; below 1.3e-9 for Fine and 3.4e-10 for the Controller).
+    # Residual: fmpy's step sizes (n+1) h - n h, as for libcosim (largest, again, on Coarse's
+    # crane_tension, z_A, vz_A).
     assert_agree(run, res, cols, f"fmpy alone vs orchestrator {algorithm}, {component}")
 
 
@@ -306,7 +299,7 @@ def test_inputs_one_step_late_show_the_controllers_feedthrough_lag(ssd, gauss_se
     # then lag by about one step's change, far outside the tolerance; its open-loop outputs
     # (the reference) do not depend on the inputs and still agree. The pre-tension depends on
     # them only through the identified anchors, which a one-step shift of their inputs moves
-    # little (measured 5e-4 of a step's change): it is in neither group.
+    # little against their first-step jump: it is in neither group.
     late, _ = simulate_alone("Controller", recorded_inputs(gauss_seidel, "Controller", ssd, gauss_seidel_order=False))
     fr = lag_fractions(gauss_seidel, late, [c for c in late if c.startswith("Controller.")])
     print("controller fed one step late, |diff| / one-step change:",
