@@ -175,6 +175,23 @@ mod tests {
         NOMINAL_ANCHORS.map(|[x, y]| Vector3::new(x, y, 0.0))
     }
 
+    /// The wrench matrix of the level unit at (x, y) on the nominal anchors.
+    fn level_at(x: f64, y: f64) -> Matrix6x4<f64> {
+        let c0 = split_offsets(&NOMINAL_ANCHORS, 1.2);
+        wrench_matrix(
+            &Vector3::new(x, y, 0.0),
+            &Matrix3::identity(),
+            &c0,
+            &anchors3(),
+        )
+    }
+
+    /// The planar distribution of `w` with no load and every cable at 20 kN or more.
+    fn distribution(w: &Matrix6x4<f64>) -> Option<Vector4<f64>> {
+        let bound = Vector4::from_element(20_000.0);
+        tension_distribution(&xy_rows(w), &Vector2::zeros(), &bound)
+    }
+
     #[test]
     fn cables_are_seven_metres_at_the_origin() {
         let c0 = split_offsets(&NOMINAL_ANCHORS, 1.2);
@@ -203,10 +220,8 @@ mod tests {
 
     #[test]
     fn equal_tensions_at_the_origin() {
-        let c0 = split_offsets(&NOMINAL_ANCHORS, 1.2);
-        let w = wrench_matrix(&Vector3::zeros(), &Matrix3::identity(), &c0, &anchors3());
-        let bound = Vector4::from_element(20_000.0);
-        let t = tension_distribution(&xy_rows(&w), &Vector2::zeros(), &bound).unwrap();
+        let w = level_at(0.0, 0.0);
+        let t = distribution(&w).unwrap();
         for i in 0..4 {
             assert!((t[i] - 20_000.0).abs() < 1e-6, "{t}");
         }
@@ -240,11 +255,8 @@ mod tests {
     #[test]
     fn near_cables_pull_hard_at_the_site_edge() {
         // SPEC 5: about 100 kN near y = 3 m, the far cables at the minimum.
-        let c0 = split_offsets(&NOMINAL_ANCHORS, 1.2);
-        let p = Vector3::new(0.0, 3.0, 0.0);
-        let w = wrench_matrix(&p, &Matrix3::identity(), &c0, &anchors3());
-        let bound = Vector4::from_element(20_000.0);
-        let t = tension_distribution(&xy_rows(&w), &Vector2::zeros(), &bound).unwrap();
+        let w = level_at(0.0, 3.0);
+        let t = distribution(&w).unwrap();
         assert!(
             (t[0] - 20_000.0).abs() < 1e-6 && (t[3] - 20_000.0).abs() < 1e-6,
             "{t}"
@@ -256,17 +268,10 @@ mod tests {
 
     #[test]
     fn nominal_cable_lines_are_concurrent() {
-        let c0 = split_offsets(&NOMINAL_ANCHORS, 1.2);
-        let w = wrench_matrix(
-            &Vector3::new(2.0, 1.0, 0.0),
-            &Matrix3::identity(),
-            &c0,
-            &anchors3(),
-        );
+        let w = level_at(2.0, 1.0);
         let sv = planar_wrench_matrix(&w).svd(false, false).singular_values;
         assert!(sv[2] < 1e-12 * sv[0], "{sv}");
-        let bound = Vector4::from_element(20_000.0);
-        let t = tension_distribution(&xy_rows(&w), &Vector2::zeros(), &bound).unwrap();
+        let t = distribution(&w).unwrap();
         // Two cables at the bound, the others above.
         assert_eq!(
             t.iter().filter(|&&x| (x - 20_000.0).abs() < 1e-6).count(),
@@ -277,15 +282,7 @@ mod tests {
 
     #[test]
     fn outside_the_workspace_there_is_no_distribution() {
-        let c0 = split_offsets(&NOMINAL_ANCHORS, 1.2);
         // Beyond the line between anchors 2 and 3 (y = 4.549): no cable pulls towards -y enough.
-        let w = wrench_matrix(
-            &Vector3::new(0.0, 5.0, 0.0),
-            &Matrix3::identity(),
-            &c0,
-            &anchors3(),
-        );
-        let bound = Vector4::from_element(20_000.0);
-        assert!(tension_distribution(&xy_rows(&w), &Vector2::zeros(), &bound).is_none());
+        assert!(distribution(&level_at(0.0, 5.0)).is_none());
     }
 }

@@ -10,9 +10,11 @@
 mod lifecycle;
 mod logger;
 mod state;
+mod status;
 mod values;
 pub use lifecycle::*;
 pub use state::*;
+pub use status::*;
 pub use values::*;
 
 /// The C type names the entry points of [`crate::export_fmu!`] use.

@@ -55,71 +55,56 @@ unsafe fn set<M: Model, T>(
     }
 }
 
-/// `fmi2GetReal`.
-///
-/// # Safety
-/// FMI 2.0 arguments: `vr` and `value` point to `n` elements.
-pub unsafe extern "C" fn get_real<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    n: usize,
-    value: *mut f64,
-) -> FmiStatus {
-    // SAFETY: as this function's contract.
-    unsafe {
-        get::<M, _>(c, "fmi2GetReal", (vr, n, value), |c, vr, out| {
-            c.instance.get_real(vr, out)
-        })
-    }
+/// The `fmi2Get*` / `fmi2Set*` of the numeric types: each is [`get`] or [`set`] with the
+/// instance's method of that type.
+macro_rules! numeric {
+    ($($(#[$doc:meta])* $name:ident = $shape:ident($f:literal, $value:ty, $method:ident);)*) => {
+        $(
+            $(#[$doc])*
+            ///
+            /// # Safety
+            /// FMI 2.0 arguments: `vr` and `value` point to `n` elements.
+            pub unsafe extern "C" fn $name<M: Model>(
+                c: Component,
+                vr: *const ValueReference,
+                n: usize,
+                value: $value,
+            ) -> FmiStatus {
+                // SAFETY: as this function's contract.
+                unsafe {
+                    $shape::<M, _>(c, $f, (vr, n, value), |c, vr, v| c.instance.$method(vr, v))
+                }
+            }
+        )*
+    };
 }
 
-/// `fmi2GetInteger`.
-///
-/// # Safety
-/// As [`get_real`].
-pub unsafe extern "C" fn get_integer<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    n: usize,
-    value: *mut i32,
-) -> FmiStatus {
-    // SAFETY: as in get_real.
-    unsafe {
-        get::<M, _>(c, "fmi2GetInteger", (vr, n, value), |c, vr, out| {
-            c.instance.get_integer(vr, out)
-        })
-    }
-}
-
-/// `fmi2GetBoolean`.
-///
-/// # Safety
-/// As [`get_real`].
-pub unsafe extern "C" fn get_boolean<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    n: usize,
-    value: *mut FmiBoolean,
-) -> FmiStatus {
-    // SAFETY: as in get_real.
-    unsafe {
-        get::<M, _>(c, "fmi2GetBoolean", (vr, n, value), |c, vr, out| {
-            c.instance.get_boolean(vr, out)
-        })
-    }
+numeric! {
+    /// `fmi2GetReal`.
+    get_real = get("fmi2GetReal", *mut f64, get_real);
+    /// `fmi2GetInteger`.
+    get_integer = get("fmi2GetInteger", *mut i32, get_integer);
+    /// `fmi2GetBoolean`.
+    get_boolean = get("fmi2GetBoolean", *mut FmiBoolean, get_boolean);
+    /// `fmi2SetReal`.
+    set_real = set("fmi2SetReal", *const f64, set_real);
+    /// `fmi2SetInteger`.
+    set_integer = set("fmi2SetInteger", *const i32, set_integer);
+    /// `fmi2SetBoolean`.
+    set_boolean = set("fmi2SetBoolean", *const FmiBoolean, set_boolean);
 }
 
 /// `fmi2GetString`: the strings stay valid until the next call on this instance.
 ///
 /// # Safety
-/// As [`get_real`].
+/// FMI 2.0 arguments: `vr` and `value` point to `n` elements.
 pub unsafe extern "C" fn get_string<M: Model>(
     c: Component,
     vr: *const ValueReference,
     n: usize,
     value: *mut *const c_char,
 ) -> FmiStatus {
-    // SAFETY: as in get_real.
+    // SAFETY: as this function's contract.
     unsafe {
         get::<M, _>(c, "fmi2GetString", (vr, n, value), |comp, vr, out| {
             let strings: Vec<CString> = match comp.instance.get_string(vr) {
@@ -135,71 +120,17 @@ pub unsafe extern "C" fn get_string<M: Model>(
     }
 }
 
-/// `fmi2SetReal`.
-///
-/// # Safety
-/// As [`get_real`].
-pub unsafe extern "C" fn set_real<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    n: usize,
-    value: *const f64,
-) -> FmiStatus {
-    // SAFETY: as in get_real.
-    unsafe {
-        set::<M, _>(c, "fmi2SetReal", (vr, n, value), |c, vr, v| {
-            c.instance.set_real(vr, v)
-        })
-    }
-}
-
-/// `fmi2SetInteger`.
-///
-/// # Safety
-/// As [`get_real`].
-pub unsafe extern "C" fn set_integer<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    n: usize,
-    value: *const i32,
-) -> FmiStatus {
-    // SAFETY: as in get_real.
-    unsafe {
-        set::<M, _>(c, "fmi2SetInteger", (vr, n, value), |c, vr, v| {
-            c.instance.set_integer(vr, v)
-        })
-    }
-}
-
-/// `fmi2SetBoolean`.
-///
-/// # Safety
-/// As [`get_real`].
-pub unsafe extern "C" fn set_boolean<M: Model>(
-    c: Component,
-    vr: *const ValueReference,
-    n: usize,
-    value: *const FmiBoolean,
-) -> FmiStatus {
-    // SAFETY: as in get_real.
-    unsafe {
-        set::<M, _>(c, "fmi2SetBoolean", (vr, n, value), |c, vr, v| {
-            c.instance.set_boolean(vr, v)
-        })
-    }
-}
-
 /// `fmi2SetString`.
 ///
 /// # Safety
-/// As [`get_real`]; every string is NUL-terminated.
+/// FMI 2.0 arguments: `vr` and `value` point to `n` elements; every string is NUL-terminated.
 pub unsafe extern "C" fn set_string<M: Model>(
     c: Component,
     vr: *const ValueReference,
     n: usize,
     value: *const *const c_char,
 ) -> FmiStatus {
-    // SAFETY: as in get_real; each string pointer is checked for null in str_arg.
+    // SAFETY: as this function's contract; each string pointer is checked for null in str_arg.
     unsafe {
         set::<M, _>(c, "fmi2SetString", (vr, n, value), |comp, vr, v| {
             let strs: Option<Vec<&str>> = v.iter().map(|p| str_arg(*p)).collect();

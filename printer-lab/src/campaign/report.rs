@@ -10,7 +10,7 @@ use std::time::Duration;
 
 use super::catalog::{DUAL_STAGE, DUAL_STAGE_BEFORE, MISALIGNED_IDENTIFIED, MISALIGNED_NOMINAL};
 use super::figure::Skipped;
-use super::{CampaignError, Figure, Gallery, Metrics, RunResult};
+use super::{CampaignError, Figure, Gallery, Metrics, RunResult, RunSpec};
 use crate::observe::ErrorStats;
 
 /// The report's file name in the output directory.
@@ -71,16 +71,23 @@ pub fn max_coarse(results: &[RunResult], name: &str) -> Option<f64> {
     metric(results, name, |f| f.summary.coarse_error.map(|e| e.max))
 }
 
+/// The metrics of the runs that `keep` selects and that succeeded.
+fn succeeded<'a>(
+    results: &'a [RunResult],
+    keep: impl Fn(&RunSpec) -> bool + 'a,
+) -> impl Iterator<Item = &'a Metrics> + 'a {
+    results
+        .iter()
+        .filter(move |r| keep(&r.spec))
+        .filter_map(|r| r.outcome.as_ref().ok())
+}
+
 fn metric(
     results: &[RunResult],
     name: &str,
     pick: impl Fn(&Metrics) -> Option<f64>,
 ) -> Option<f64> {
-    results
-        .iter()
-        .find(|r| r.spec.name == name)
-        .and_then(|r| r.outcome.as_ref().ok())
-        .and_then(pick)
+    succeeded(results, |s| s.name == name).next().and_then(pick)
 }
 
 /// Max coarse error of each stage against the one before it, at each speed of the spiral.
@@ -113,10 +120,8 @@ fn group_max(
     group: &str,
     pick: impl Fn(&Metrics) -> Option<f64>,
 ) -> Option<f64> {
-    results
-        .iter()
-        .filter(|r| r.spec.group.starts_with(group))
-        .filter_map(|r| r.outcome.as_ref().ok().and_then(&pick))
+    succeeded(results, |s| s.group.starts_with(group))
+        .filter_map(pick)
         .reduce(f64::max)
 }
 
