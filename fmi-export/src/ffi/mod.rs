@@ -91,46 +91,63 @@ pub(crate) unsafe fn with<M: Model>(
     }
 }
 
-/// Builds a slice from an FMI array argument; `None` (logged) if it is null but not empty.
-///
-/// # Safety
-/// `p` must point to `n` valid elements when not null.
-pub(crate) unsafe fn slice<'a, T>(
-    inst: &mut Instance<impl Model>,
-    f: &str,
-    what: &str,
-    p: *const T,
-    n: usize,
-) -> Option<&'a [T]> {
-    if n == 0 {
-        return Some(&[]);
-    }
-    if p.is_null() {
-        inst.error(&format!("{f}: argument {what} is a null pointer"));
-        return None;
-    }
-    // SAFETY: the importer passes n valid elements (FMI calling convention).
-    Some(unsafe { std::slice::from_raw_parts(p, n) })
+/// An array argument of the C API: a pointer that the importer passes with a length, read
+/// (`*const T`) or written (`*mut T`).
+pub(crate) trait CArray<'a> {
+    /// The Rust view of the array.
+    type Slice;
+
+    /// The view of `n` elements; `None` if the pointer is null but `n` is not 0.
+    ///
+    /// # Safety
+    /// The pointer, when not null, points to `n` valid elements (writable for `*mut T`).
+    unsafe fn view(self, n: usize) -> Option<Self::Slice>;
 }
 
+impl<'a, T: 'a> CArray<'a> for *const T {
+    type Slice = &'a [T];
+
+    unsafe fn view(self, n: usize) -> Option<&'a [T]> {
+        match (n, self.is_null()) {
+            (0, _) => Some(&[]),
+            (_, true) => None,
+            // SAFETY: the importer passes n valid elements (FMI calling convention).
+            (_, false) => Some(unsafe { std::slice::from_raw_parts(self, n) }),
+        }
+    }
+}
+
+impl<'a, T: 'a> CArray<'a> for *mut T {
+    type Slice = &'a mut [T];
+
+    unsafe fn view(self, n: usize) -> Option<&'a mut [T]> {
+        match (n, self.is_null()) {
+            (0, _) => Some(&mut []),
+            (_, true) => None,
+            // SAFETY: the importer passes n valid, writable elements.
+            (_, false) => Some(unsafe { std::slice::from_raw_parts_mut(self, n) }),
+        }
+    }
+}
+
+/// The slice behind array argument `what` of function `f`; `None` (logged) if it is null but
+/// not empty.
+///
 /// # Safety
-/// As [`slice`], for writing.
-pub(crate) unsafe fn slice_mut<'a, T>(
+/// As [`CArray::view`].
+pub(crate) unsafe fn slice<'a, P: CArray<'a>>(
     inst: &mut Instance<impl Model>,
     f: &str,
     what: &str,
-    p: *mut T,
+    p: P,
     n: usize,
-) -> Option<&'a mut [T]> {
-    if n == 0 {
-        return Some(&mut []);
-    }
-    if p.is_null() {
+) -> Option<P::Slice> {
+    // SAFETY: per this function's contract.
+    let view = unsafe { p.view(n) };
+    if view.is_none() {
         inst.error(&format!("{f}: argument {what} is a null pointer"));
-        return None;
     }
-    // SAFETY: the importer passes n valid, writable elements.
-    Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    view
 }
 
 /// # Safety

@@ -4,8 +4,8 @@
 use std::ffi::c_char;
 
 use super::STATE_MAGIC;
-use super::{slice, slice_mut, with, Component, FmiStatus, FmuState, StateBox};
-use crate::instance::{Snapshot, Status};
+use super::{slice, with, Component, FmiStatus, FmuState, StateBox};
+use crate::instance::{Instance, Snapshot, Status};
 use crate::model::Model;
 
 /// # Safety
@@ -112,6 +112,23 @@ pub unsafe extern "C" fn free_fmu_state<M: Model>(c: Component, state: *mut FmuS
     }
 }
 
+/// The serialized bytes of `state` for function `f`, after the state check; `why` is logged
+/// when `state` is `None`.
+fn serialized<M: Model>(
+    i: &mut Instance<M>,
+    f: &str,
+    state: Option<&StateBox<M>>,
+    why: &str,
+) -> Result<Vec<u8>, Status> {
+    if !i.allowed(f) {
+        return Err(Status::Error);
+    }
+    match state {
+        Some(b) => i.serialize(&b.snapshot),
+        None => Err(i.error(&format!("{f}: {why}"))),
+    }
+}
+
 /// `fmi2SerializedFMUstateSize`.
 ///
 /// # Safety
@@ -125,14 +142,8 @@ pub unsafe extern "C" fn serialized_fmu_state_size<M: Model>(
     // SAFETY: per the FMI contract.
     unsafe {
         with::<M>(c, f, |comp| {
-            let i = &mut comp.instance;
-            if !i.allowed(f) {
-                return Status::Error;
-            }
-            let (Some(b), false) = (state_ref::<M>(state), size.is_null()) else {
-                return i.error("fmi2SerializedFMUstateSize: invalid state or size pointer");
-            };
-            match i.serialize(&b.snapshot) {
+            let b = state_ref::<M>(state).filter(|_| !size.is_null());
+            match serialized(&mut comp.instance, f, b, "invalid state or size pointer") {
                 Ok(bytes) => {
                     *size = bytes.len();
                     Status::Ok
@@ -158,13 +169,7 @@ pub unsafe extern "C" fn serialize_fmu_state<M: Model>(
     unsafe {
         with::<M>(c, f, |comp| {
             let i = &mut comp.instance;
-            if !i.allowed(f) {
-                return Status::Error;
-            }
-            let Some(b) = state_ref::<M>(state) else {
-                return i.error("fmi2SerializeFMUstate: not a state of this FMU");
-            };
-            let data = match i.serialize(&b.snapshot) {
+            let data = match serialized(i, f, state_ref::<M>(state), "not a state of this FMU") {
                 Ok(d) => d,
                 Err(s) => return s,
             };
@@ -175,7 +180,7 @@ pub unsafe extern "C" fn serialize_fmu_state<M: Model>(
                 );
                 return i.error(&msg);
             }
-            let Some(out) = slice_mut(i, f, "serializedState", bytes as *mut u8, size) else {
+            let Some(out) = slice(i, f, "serializedState", bytes as *mut u8, size) else {
                 return Status::Error;
             };
             out.copy_from_slice(&data);
