@@ -1,4 +1,5 @@
-//! XML documents (modelDescription.xml, SystemStructure.ssd, .ssv) read into serde structs.
+//! XML documents (modelDescription.xml, SystemStructure.ssd, .ssv) read into fmi-schema's
+//! structures, with errors that name the file.
 //!
 //! quick-xml's serde layer reports what is wrong but not where; users fixing a hand-written SSP
 //! need the line and column, so a streaming pass checks well-formedness first and turns the
@@ -6,6 +7,7 @@
 
 use std::path::{Path, PathBuf};
 
+use fmi_schema::AttrValue;
 use quick_xml::events::Event;
 use quick_xml::Reader;
 use serde::de::DeserializeOwned;
@@ -38,9 +40,9 @@ pub enum XmlError {
 /// Parses `text` (the contents of `file`) into `T`.
 pub fn parse<T: DeserializeOwned>(text: &str, file: &Path) -> Result<T, XmlError> {
     check_well_formed(text, file)?;
-    quick_xml::de::from_str(text).map_err(|e| XmlError::Schema {
+    fmi_schema::xml::read(text).map_err(|e| XmlError::Schema {
         file: file.to_path_buf(),
-        message: e.to_string(),
+        message: e.0,
     })
 }
 
@@ -77,11 +79,7 @@ fn line_column(text: &str, offset: usize) -> (usize, usize) {
 
 /// Reads an XML boolean (`true`/`false`/`1`/`0`), naming the attribute when it is neither.
 pub fn parse_bool(value: &str, what: &str) -> Result<bool, String> {
-    match value.trim() {
-        "true" | "1" => Ok(true),
-        "false" | "0" => Ok(false),
-        other => Err(format!("{what}: '{other}' is not a boolean")),
-    }
+    bool::from_text(value).ok_or_else(|| format!("{what}: '{}' is not a boolean", value.trim()))
 }
 
 #[cfg(test)]

@@ -26,6 +26,9 @@
 //! assert_eq!(ModelDescription::from_xml(&md.to_xml().unwrap()).unwrap(), md);
 //! ```
 
+#[macro_use]
+mod element;
+
 mod attr;
 pub mod fmi2;
 pub mod ssp;

@@ -1,7 +1,9 @@
 //! The importer's half of libcosim's slave / fmi split: an FMI 2.0 model description in the
 //! master's terms, built once per FMU, so the master depends on no model format.
 
-use super::model::{Causality, ModelDescription, VarType};
+use fmi_schema::fmi2::{Causality, VariableType};
+
+use super::model::ModelDescription;
 use crate::master;
 
 /// The master's view of an FMU: its variables and their direct feedthrough.
@@ -14,33 +16,37 @@ pub fn slave_description(md: &ModelDescription) -> master::SlaveDescription {
             .map(|v| master::Variable {
                 name: v.name.clone(),
                 value_reference: v.value_reference,
-                ty: var_type(v.ty),
-                causality: causality(v.causality),
+                ty: v.ty.into(),
+                causality: v.causality.into(),
             })
             .collect(),
         output_dependencies: md.output_dependencies.clone(),
     }
 }
 
-/// An FMI base type as the master moves it.
-fn var_type(ty: VarType) -> master::VarType {
-    match ty {
-        VarType::Real => master::VarType::Real,
-        VarType::Integer => master::VarType::Integer,
-        VarType::Boolean => master::VarType::Boolean,
-        VarType::String => master::VarType::String,
-        VarType::Enumeration => master::VarType::Enumeration,
+/// A type element as the master moves its value (also the type an SSP parameter declares).
+impl From<VariableType> for master::VarType {
+    fn from(ty: VariableType) -> Self {
+        match ty {
+            VariableType::Real => master::VarType::Real,
+            VariableType::Integer => master::VarType::Integer,
+            VariableType::Boolean => master::VarType::Boolean,
+            VariableType::String => master::VarType::String,
+            VariableType::Enumeration => master::VarType::Enumeration,
+        }
     }
 }
 
 /// An FMI causality as the master treats it.
-fn causality(c: Causality) -> master::Causality {
-    match c {
-        Causality::Parameter => master::Causality::Parameter,
-        Causality::CalculatedParameter => master::Causality::CalculatedParameter,
-        Causality::Input => master::Causality::Input,
-        Causality::Output => master::Causality::Output,
-        Causality::Local => master::Causality::Local,
-        Causality::Independent => master::Causality::Independent,
+impl From<Causality> for master::Causality {
+    fn from(c: Causality) -> Self {
+        match c {
+            Causality::Parameter => master::Causality::Parameter,
+            Causality::CalculatedParameter => master::Causality::CalculatedParameter,
+            Causality::Input => master::Causality::Input,
+            Causality::Output => master::Causality::Output,
+            Causality::Local => master::Causality::Local,
+            Causality::Independent => master::Causality::Independent,
+        }
     }
 }

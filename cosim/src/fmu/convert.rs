@@ -1,16 +1,18 @@
-//! Validation of the raw model description into typed values: every malformed attribute is
-//! reported with the variable or element it belongs to.
+//! Validation of the model description as read (attributes as text) into typed values: every
+//! malformed attribute is reported with the variable or element it belongs to.
 
 use std::collections::HashMap;
+use std::fmt::Display;
 
-use super::model::{
-    Causality, CoSimulation, DefaultExperiment, ModelDescription, VarType, Variability, Variable,
+use fmi_schema::fmi2::{
+    self, Causality, ModelStructure, ScalarVariable, Variability, VariableType,
 };
-use super::schema::{RawModelDescription, RawModelStructure, RawScalarVariable, RawTypeAttributes};
-use crate::master::Dependencies;
-use crate::xml;
+use fmi_schema::Attr;
 
-pub(super) fn convert(raw: RawModelDescription) -> Result<ModelDescription, String> {
+use super::model::{CoSimulation, DefaultExperiment, ModelDescription, Variable};
+use crate::master::Dependencies;
+
+pub(super) fn convert(raw: fmi2::ModelDescription) -> Result<ModelDescription, String> {
     if raw.fmi_version != "2.0" {
         return Err(format!(
             "fmiVersion is '{}', only FMI 2.0 is supported",
@@ -20,21 +22,21 @@ pub(super) fn convert(raw: RawModelDescription) -> Result<ModelDescription, Stri
     let cs = raw
         .co_simulation
         .ok_or("no <CoSimulation> element: this FMU does not support co-simulation")?;
-    let flag = |v: &Option<String>, what: &str| -> Result<bool, String> {
-        v.as_deref().map_or(Ok(false), |s| {
-            xml::parse_bool(s, &format!("CoSimulation@{what}"))
+    let flag = |v: &Option<Attr<bool>>, what: &str| -> Result<bool, String> {
+        v.as_ref().map_or(Ok(false), |a| {
+            a.parse().map_err(|e| format!("CoSimulation@{what}: {e}"))
         })
     };
     let co_simulation = CoSimulation {
         can_handle_variable_step: flag(
-            &cs.can_handle_variable_step,
+            &cs.can_handle_variable_communication_step_size,
             "canHandleVariableCommunicationStepSize",
         )?,
         only_once_per_process: flag(
-            &cs.only_once_per_process,
+            &cs.can_be_instantiated_only_once_per_process,
             "canBeInstantiatedOnlyOncePerProcess",
         )?,
-        can_get_and_set_state: flag(&cs.can_get_and_set_state, "canGetAndSetFMUstate")?,
+        can_get_and_set_state: flag(&cs.can_get_and_set_fmu_state, "canGetAndSetFMUstate")?,
         needs_execution_tool: flag(&cs.needs_execution_tool, "needsExecutionTool")?,
         model_identifier: cs.model_identifier,
     };
@@ -52,12 +54,11 @@ pub(super) fn convert(raw: RawModelDescription) -> Result<ModelDescription, Stri
         .map(|v| convert_variable(v, &units))
         .collect::<Result<Vec<_>, _>>()?;
     let output_dependencies = convert_outputs(raw.model_structure, &variables)?;
-    let number = |v: &Option<String>, what: &str| -> Result<Option<f64>, String> {
-        v.as_deref()
-            .map(|s| {
-                s.trim()
-                    .parse::<f64>()
-                    .map_err(|_| format!("DefaultExperiment@{what}: '{s}' is not a number"))
+    let number = |v: &Option<Attr<f64>>, what: &str| -> Result<Option<f64>, String> {
+        v.as_ref()
+            .map(|a| {
+                a.parse()
+                    .map_err(|e| format!("DefaultExperiment@{what}: {e}"))
             })
             .transpose()
     };
@@ -83,74 +84,51 @@ pub(super) fn convert(raw: RawModelDescription) -> Result<ModelDescription, Stri
 }
 
 fn convert_variable(
-    v: RawScalarVariable,
+    v: ScalarVariable,
     units: &HashMap<String, String>,
 ) -> Result<Variable, String> {
-    let at = |what: &str| format!("ScalarVariable '{}': {what}", v.name);
-    let value_reference = v.value_reference.trim().parse::<u32>().map_err(|_| {
-        at(&format!(
-            "valueReference '{}' is not an unsigned integer",
-            v.value_reference
-        ))
-    })?;
-    let typed: [(VarType, &Option<RawTypeAttributes>); 5] = [
-        (VarType::Real, &v.real),
-        (VarType::Integer, &v.integer),
-        (VarType::Boolean, &v.boolean),
-        (VarType::String, &v.string),
-        (VarType::Enumeration, &v.enumeration),
-    ];
-    let mut present = typed
-        .iter()
-        .filter_map(|(t, a)| a.as_ref().map(|a| (*t, a)));
-    let (ty, attrs) = present
-        .next()
-        .ok_or_else(|| at("no type element (Real, Integer, ...)"))?;
-    if present.next().is_some() {
-        return Err(at("more than one type element"));
-    }
-    let causality = match v.causality.as_deref().unwrap_or("local") {
-        "parameter" => Causality::Parameter,
-        "calculatedParameter" => Causality::CalculatedParameter,
-        "input" => Causality::Input,
-        "output" => Causality::Output,
-        "local" => Causality::Local,
-        "independent" => Causality::Independent,
-        other => return Err(at(&format!("unknown causality '{other}'"))),
+    let at = |what: &dyn Display| format!("ScalarVariable '{}': {what}", v.name);
+    let value_reference = v
+        .value_reference
+        .parse()
+        .map_err(|e| at(&format_args!("valueReference {e}")))?;
+    let element = v.type_element().map_err(|e| at(&e))?;
+    let ty = element.kind();
+    // Read as written, untrimmed: the names are the standard's enumeration values.
+    let causality = match &v.causality {
+        None => Causality::Local,
+        Some(a) => Causality::parse(a.text())
+            .ok_or_else(|| at(&format_args!("unknown causality '{}'", a.text())))?,
     };
-    let default_variability = if ty == VarType::Real {
-        "continuous"
-    } else {
-        "discrete"
+    let variability = match &v.variability {
+        None if ty == VariableType::Real => Variability::Continuous,
+        None => Variability::Discrete,
+        Some(a) => Variability::parse(a.text())
+            .ok_or_else(|| at(&format_args!("unknown variability '{}'", a.text())))?,
     };
-    let variability = match v.variability.as_deref().unwrap_or(default_variability) {
-        "constant" => Variability::Constant,
-        "fixed" => Variability::Fixed,
-        "tunable" => Variability::Tunable,
-        "discrete" => Variability::Discrete,
-        "continuous" => Variability::Continuous,
-        other => return Err(at(&format!("unknown variability '{other}'"))),
-    };
-    let unit = attrs.unit.clone().or_else(|| {
-        attrs
-            .declared_type
-            .as_ref()
-            .and_then(|t| units.get(t).cloned())
+    let unit = element.unit().or_else(|| {
+        element
+            .declared_type()
+            .and_then(|t| units.get(t).map(String::as_str))
     });
+    let (unit, start) = (
+        unit.map(str::to_string),
+        element.start().map(str::to_string),
+    );
     Ok(Variable {
-        start: attrs.start.clone(),
-        unit,
         name: v.name,
         value_reference,
         ty,
         causality,
         variability,
+        start,
+        unit,
         description: v.description,
     })
 }
 
 fn convert_outputs(
-    structure: Option<RawModelStructure>,
+    structure: Option<ModelStructure>,
     variables: &[Variable],
 ) -> Result<HashMap<usize, Dependencies>, String> {
     let index = |text: &str, what: &str| -> Result<usize, String> {
@@ -168,11 +146,13 @@ fn convert_outputs(
         .map(|o| o.unknowns)
         .unwrap_or_default()
     {
-        let output = index(unknown.index.trim(), "index")?;
+        let output = index(unknown.index.text().trim(), "index")?;
+        // Each index is checked on its own, so the message can quote the one at fault.
         let deps = match unknown.dependencies {
             None => Dependencies::All,
             Some(list) => Dependencies::On(
-                list.split_whitespace()
+                list.text()
+                    .split_whitespace()
                     .map(|d| index(d, "dependency"))
                     .collect::<Result<_, _>>()?,
             ),

@@ -1,6 +1,6 @@
 //! FMU import: unpack the archive, read its model description, load its binary and create
 //! instances that free themselves (libcosim's "FMU import" layer). [`adapt`] gives the master
-//! its view of an FMU; the FMI types of this module stay here.
+//! its view of an FMU; the FMI types it reads and names are fmi-schema's.
 
 mod adapt;
 mod archive;
@@ -8,15 +8,13 @@ mod convert;
 mod error;
 mod ffi;
 mod model;
-mod schema;
 
 pub use adapt::slave_description;
 pub use archive::{FmuArchive, PLATFORM};
 pub use error::FmuError;
 pub use ffi::{Fmu, FmuInstance};
-pub use model::{
-    Causality, CoSimulation, DefaultExperiment, ModelDescription, VarType, Variability, Variable,
-};
+pub use fmi_schema::fmi2::{Causality, Variability, VariableType};
+pub use model::{CoSimulation, DefaultExperiment, ModelDescription, Variable};
 
 #[cfg(test)]
 mod model_tests;

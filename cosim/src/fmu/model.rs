@@ -1,63 +1,18 @@
 //! The typed model description: what the importer knows about an FMU before loading its code,
 //! in FMI 2.0's own terms (the master sees it through [`super::adapt`]).
 //!
-//! Converted from [`super::schema`] once, at load time, so the stepping loop never parses, and
-//! every malformed attribute is reported with the variable it belongs to.
+//! Converted from fmi-schema's document (attributes as text) once, at load time, so the
+//! stepping loop never parses, and every malformed attribute is reported with the variable it
+//! belongs to.
 
 use std::collections::HashMap;
 use std::path::Path;
 
+use fmi_schema::fmi2::{self, Causality, Variability, VariableType};
+
 use super::convert::convert;
-use super::schema::RawModelDescription;
 use crate::master::Dependencies;
 use crate::xml::{self, XmlError};
-
-/// The FMI base type of a variable. Enumerations travel as integers through the FMI API.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum VarType {
-    /// fmi2Real (double).
-    Real,
-    /// fmi2Integer (int).
-    Integer,
-    /// fmi2Boolean (int, 0 or 1).
-    Boolean,
-    /// fmi2String.
-    String,
-    /// An enumeration, exchanged as fmi2Integer.
-    Enumeration,
-}
-
-/// The causality of a variable (FMI 2.0 section 2.2.7).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Causality {
-    /// Set before initialization; constant afterwards unless tunable.
-    Parameter,
-    /// Computed from parameters; read-only.
-    CalculatedParameter,
-    /// Set by the master from a connection.
-    Input,
-    /// Read by the master.
-    Output,
-    /// Internal, readable for inspection.
-    Local,
-    /// The independent variable (time).
-    Independent,
-}
-
-/// The variability of a variable.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Variability {
-    /// Never changes.
-    Constant,
-    /// Fixed after initialization.
-    Fixed,
-    /// Changes only at events, by the master.
-    Tunable,
-    /// Changes only at events.
-    Discrete,
-    /// Changes continuously (Real only).
-    Continuous,
-}
 
 /// One `<ScalarVariable>`.
 #[derive(Debug, Clone)]
@@ -66,8 +21,8 @@ pub struct Variable {
     pub name: String,
     /// The handle used in every get/set call.
     pub value_reference: u32,
-    /// Base type.
-    pub ty: VarType,
+    /// Its type element.
+    pub ty: VariableType,
     /// Causality.
     pub causality: Causality,
     /// Variability.
@@ -133,7 +88,7 @@ pub struct ModelDescription {
 impl ModelDescription {
     /// Parses modelDescription.xml text; `file` names it in errors.
     pub fn parse(text: &str, file: &Path) -> Result<Self, XmlError> {
-        let raw: RawModelDescription = xml::parse(text, file)?;
+        let raw: fmi2::ModelDescription = xml::parse(text, file)?;
         convert(raw).map_err(|message| XmlError::Schema {
             file: file.to_path_buf(),
             message,

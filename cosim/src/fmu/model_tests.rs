@@ -48,7 +48,11 @@ fn parses_variables_with_types_causalities_and_units() {
     let f = &md.variables[0];
     assert_eq!(
         (f.ty, f.causality, f.variability),
-        (VarType::Real, Causality::Input, Variability::Continuous)
+        (
+            VariableType::Real,
+            Causality::Input,
+            Variability::Continuous
+        )
     );
     assert_eq!(
         f.unit.as_deref(),
@@ -58,7 +62,7 @@ fn parses_variables_with_types_causalities_and_units() {
     let mode = &md.variables[4];
     assert_eq!(
         (mode.ty, mode.value_reference, mode.start.as_deref()),
-        (VarType::Integer, 4, Some("2"))
+        (VariableType::Integer, 4, Some("2"))
     );
     assert_eq!(
         md.variables[5].variability,

@@ -1,8 +1,9 @@
 //! Resolves a system's connections and parameter values by name against the models, once,
 //! into value-reference arrays and index links, so the stepping loop only copies numbers.
 
-use super::description::{Causality, SlaveDescription, VarType};
+use fmi_schema::AttrValue;
 
+use super::description::{Causality, SlaveDescription, VarType};
 use super::error::ConfigError;
 use super::values::{Connection, ParamSetting, Ports, Value, VarRef};
 
@@ -233,11 +234,12 @@ fn parse_value(ty: VarType, p: &ParamSetting, context: &str) -> Result<Value, Co
             context: context.to_string(),
         });
     }
-    let text = p.value.trim();
+    // Values are written as XML attribute values are, in SSP files and on the command line.
+    let text = p.value.as_str();
     let value = match ty {
-        VarType::Real => text.parse().ok().map(Value::Real),
-        VarType::Integer | VarType::Enumeration => text.parse().ok().map(Value::Integer),
-        VarType::Boolean => crate::xml::parse_bool(text, "").ok().map(Value::Boolean),
+        VarType::Real => f64::from_text(text).map(Value::Real),
+        VarType::Integer | VarType::Enumeration => i32::from_text(text).map(Value::Integer),
+        VarType::Boolean => bool::from_text(text).map(Value::Boolean),
         VarType::String => Some(Value::String(p.value.clone())),
     };
     value.ok_or_else(|| ConfigError::BadValue {

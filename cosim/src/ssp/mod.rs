@@ -9,7 +9,6 @@
 //! ParameterBindings with inline ParameterValues or `.ssv` sources (no ParameterMapping).
 
 mod error;
-mod schema;
 mod ssv;
 
 #[cfg(test)]
@@ -18,10 +17,11 @@ mod tests;
 use std::fs::File;
 use std::path::{Path, PathBuf};
 
+use fmi_schema::ssp::{self as schema, SystemStructureDescription, FMU_TYPE, OSP_ANNOTATION};
+use fmi_schema::Attr;
 use tempfile::TempDir;
 
 pub use error::SspError;
-use schema::{RawComponent, RawSsd};
 pub use ssv::{load_system_parameters, parse_system_parameters};
 
 use crate::master::{Connection, ParamSetting, VarRef};
@@ -97,7 +97,7 @@ impl SystemDescription {
 
     /// Parses SSD text; relative sources resolve against `base`, errors name `file`.
     pub fn parse(text: &str, file: &Path, base: &Path) -> Result<Self, SspError> {
-        let raw: RawSsd = crate::xml::parse(text, file)?;
+        let raw: SystemStructureDescription = crate::xml::parse(text, file)?;
         let unsupported = |element: &str, what: &str| SspError::Unsupported {
             file: file.to_path_buf(),
             element: element.into(),
@@ -115,10 +115,7 @@ impl SystemDescription {
             ));
         }
         let system = raw.system;
-        let elements = system.elements.unwrap_or(schema::RawElements {
-            components: Vec::new(),
-            systems: Vec::new(),
-        });
+        let elements = system.elements.unwrap_or_default();
         if !elements.systems.is_empty() {
             return Err(unsupported(
                 &format!("System '{}'", system.name),
@@ -135,10 +132,7 @@ impl SystemDescription {
         let mut parameters = Vec::new();
         for c in elements.components {
             let element = format!("Component '{}'", c.name);
-            if c.kind
-                .as_deref()
-                .is_some_and(|k| k != "application/x-fmu-sharedlibrary")
-            {
+            if c.kind.as_deref().is_some_and(|k| k != FMU_TYPE) {
                 return Err(unsupported(
                     &element,
                     &format!("type '{}'", c.kind.unwrap_or_default()),
@@ -189,26 +183,23 @@ impl SystemDescription {
                 },
             });
         }
-        let number = |element: &str, text: &str| {
-            text.trim()
-                .parse::<f64>()
-                .map_err(|_| invalid(element, format!("'{text}' is not a number")))
-        };
+        let number =
+            |element: &str, a: &Attr<f64>| a.parse().map_err(|e| invalid(element, e.to_string()));
         let (mut start_time, mut stop_time, mut step_size) = (None, None, None);
         if let Some(d) = raw.default_experiment {
             start_time = d
                 .start_time
-                .as_deref()
+                .as_ref()
                 .map(|t| number("DefaultExperiment@startTime", t))
                 .transpose()?;
             stop_time = d
                 .stop_time
-                .as_deref()
+                .as_ref()
                 .map(|t| number("DefaultExperiment@stopTime", t))
                 .transpose()?;
             for a in d.annotations.map(|a| a.annotations).unwrap_or_default() {
                 if let (true, Some(step)) = (
-                    a.kind == "com.opensimulationplatform",
+                    a.kind == OSP_ANNOTATION,
                     a.algorithm.and_then(|a| a.fixed_step),
                 ) {
                     step_size = Some(number(
@@ -241,7 +232,11 @@ fn resolve(base: &Path, source: &str) -> PathBuf {
     base.join(source)
 }
 
-fn bindings(c: &RawComponent, file: &Path, base: &Path) -> Result<Vec<ParamSetting>, SspError> {
+fn bindings(
+    c: &schema::Component,
+    file: &Path,
+    base: &Path,
+) -> Result<Vec<ParamSetting>, SspError> {
     let element = format!("Component '{}' ParameterBinding", c.name);
     let mut out = Vec::new();
     for b in c.parameter_bindings.iter().flat_map(|b| &b.bindings) {
@@ -255,9 +250,7 @@ fn bindings(c: &RawComponent, file: &Path, base: &Path) -> Result<Vec<ParamSetti
         let prefix = b.prefix.as_deref().unwrap_or("");
         match (&b.source, &b.values) {
             (Some(src), None) => out.extend(ssv::load_file(&resolve(base, src), &c.name, prefix)?),
-            (None, Some(values)) => {
-                out.extend(ssv::settings(values.set.clone(), &c.name, prefix, file)?)
-            }
+            (None, Some(values)) => out.extend(ssv::settings(&values.set, &c.name, prefix, file)?),
             _ => {
                 return Err(SspError::Invalid {
                     file: file.to_path_buf(),

@@ -7,53 +7,43 @@
 
 use std::path::Path;
 
+use fmi_schema::ssp::{ParameterSet, ParameterValue};
+
 use super::error::SspError;
-use super::schema::RawParameterSet;
-use crate::master::{ParamSetting, VarRef, VarType};
+use crate::master::{ParamSetting, VarRef};
 
 /// Converts a set; `target` maps a parameter name to the variable it sets, or says why not.
 fn convert(
-    set: RawParameterSet,
+    set: &ParameterSet,
     file: &Path,
     target: impl Fn(&str) -> Result<VarRef, String>,
 ) -> Result<Vec<ParamSetting>, SspError> {
-    let set_name = set.name.unwrap_or_default();
+    let set_name = set.name.as_deref().unwrap_or_default();
     let mut out = Vec::new();
-    for p in set.parameters.map(|p| p.parameters).unwrap_or_default() {
+    for p in set.parameters.iter().flat_map(|p| &p.parameters) {
         let element = format!("ParameterSet '{set_name}' Parameter '{}'", p.name);
         let invalid = |message: String| SspError::Invalid {
             file: file.to_path_buf(),
             element: element.clone(),
             message,
         };
-        let typed = [
-            (VarType::Real, p.real),
-            (VarType::Integer, p.integer),
-            (VarType::Boolean, p.boolean),
-            (VarType::String, p.string),
-            (VarType::Enumeration, p.enumeration),
-        ];
-        let mut present = typed.into_iter().filter_map(|(t, v)| v.map(|v| (t, v)));
-        let (ty, value) = present
-            .next()
-            .ok_or_else(|| invalid("no value element (Real, Integer, Boolean, String)".into()))?;
-        if present.next().is_some() {
-            return Err(invalid("more than one value element".into()));
-        }
-        if ty == VarType::Enumeration && value.value.trim().parse::<i32>().is_err() {
-            return Err(SspError::Unsupported {
-                file: file.to_path_buf(),
-                element,
-                what: format!(
-                    "enumeration item name '{}' (give the integer value)",
-                    value.value
-                ),
-            });
+        let value = p.value().map_err(|e| invalid(e.to_string()))?;
+        if let ParameterValue::Enumeration(v) = value {
+            if v.value.trim().parse::<i32>().is_err() {
+                return Err(SspError::Unsupported {
+                    file: file.to_path_buf(),
+                    element,
+                    what: format!(
+                        "enumeration item name '{}' (give the integer value)",
+                        v.value
+                    ),
+                });
+            }
         }
         out.push(ParamSetting {
             target: target(&p.name).map_err(invalid)?,
-            value: value.value,
-            declared: Some(ty),
+            value: value.text().to_string(),
+            declared: Some(value.kind().into()),
             origin: format!("{}: {element}", file.display()),
         });
     }
@@ -63,7 +53,7 @@ fn convert(
 /// Converts a parameter set bound to `component`; `prefix` is prepended to every parameter
 /// name before it is matched against the component's variables (SSP 1.0 ParameterBinding).
 pub fn settings(
-    set: RawParameterSet,
+    set: &ParameterSet,
     component: &str,
     prefix: &str,
     file: &Path,
@@ -73,7 +63,7 @@ pub fn settings(
     })
 }
 
-fn read(path: &Path) -> Result<RawParameterSet, SspError> {
+fn read(path: &Path) -> Result<ParameterSet, SspError> {
     let text = std::fs::read_to_string(path).map_err(|source| SspError::Io {
         file: path.to_path_buf(),
         cause: source,
@@ -87,21 +77,21 @@ pub fn load_file(
     component: &str,
     prefix: &str,
 ) -> Result<Vec<ParamSetting>, SspError> {
-    settings(read(path)?, component, prefix, path)
+    settings(&read(path)?, component, prefix, path)
 }
 
 /// Parses the text of a parameter set for the whole system (parameters named
 /// `component.variable`, split at the first dot); `file` names it in errors and origins.
 pub fn parse_system_parameters(text: &str, file: &Path) -> Result<Vec<ParamSetting>, SspError> {
-    system_settings(crate::xml::parse(text, file)?, file)
+    system_settings(&crate::xml::parse(text, file)?, file)
 }
 
 /// Reads an `.ssv` file of parameters for the whole system, as [`parse_system_parameters`].
 pub fn load_system_parameters(path: &Path) -> Result<Vec<ParamSetting>, SspError> {
-    system_settings(read(path)?, path)
+    system_settings(&read(path)?, path)
 }
 
-fn system_settings(set: RawParameterSet, file: &Path) -> Result<Vec<ParamSetting>, SspError> {
+fn system_settings(set: &ParameterSet, file: &Path) -> Result<Vec<ParamSetting>, SspError> {
     convert(set, file, |name| match name.split_once('.') {
         Some((component, variable)) if !component.is_empty() && !variable.is_empty() => {
             Ok(VarRef::new(component, variable))

@@ -5,23 +5,39 @@ use std::fmt;
 
 use crate::attr::AttrValue;
 
-/// Implements `as_str`, `parse`, `Display` and [`AttrValue`] from one table of names.
+/// Declares an enumeration whose values have the names the documents write, with `as_str`,
+/// `parse`, `Display` and [`AttrValue`] from one table of names.
 macro_rules! named {
-    ($ty:ident, $expected:literal, { $($variant:ident = $name:literal),* $(,)? }) => {
+    (
+        $(#[$meta:meta])*
+        pub enum $ty:ident {
+            $(#[$first_meta:meta])* $first:ident = $first_name:literal,
+            $($(#[$variant_meta:meta])* $variant:ident = $name:literal,)*
+        }
+    ) => {
+        $(#[$meta])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+        pub enum $ty {
+            $(#[$first_meta])* $first,
+            $($(#[$variant_meta])* $variant,)*
+        }
+
         impl $ty {
             /// Every value, in the standard's order.
-            pub const ALL: &'static [$ty] = &[$($ty::$variant),*];
+            pub const ALL: &'static [$ty] = &[$ty::$first, $($ty::$variant),*];
 
             /// The name the model description writes.
             pub fn as_str(self) -> &'static str {
                 match self {
-                    $($ty::$variant => $name),*
+                    $ty::$first => $first_name,
+                    $($ty::$variant => $name,)*
                 }
             }
 
             /// The value of a model description's name.
             pub fn parse(name: &str) -> Option<Self> {
                 match name {
+                    $first_name => Some($ty::$first),
                     $($name => Some($ty::$variant),)*
                     _ => None,
                 }
@@ -35,7 +51,7 @@ macro_rules! named {
         }
 
         impl AttrValue for $ty {
-            const EXPECTED: &'static str = $expected;
+            const EXPECTED: &'static str = concat!("one of ", $first_name, $(", ", $name),*);
             fn to_text(&self) -> String {
                 self.as_str().to_string()
             }
@@ -46,91 +62,94 @@ macro_rules! named {
     };
 }
 
-/// `causality` (FMI 2.0, 2.2.7): who computes the variable and who may set it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Causality {
-    /// Set by the user before or during initialization; constant afterwards unless tunable.
-    Parameter,
-    /// Computed by the FMU from parameters during initialization.
-    CalculatedParameter,
-    /// Set by the master before each step.
-    Input,
-    /// Read by the master after each step.
-    Output,
-    /// Internal value, readable for inspection (the default when the attribute is absent).
-    Local,
-    /// The independent variable, time.
-    Independent,
+named! {
+    /// `causality` (FMI 2.0, 2.2.7): who computes the variable and who may set it.
+    pub enum Causality {
+        /// Set by the user before or during initialization; constant afterwards unless tunable.
+        Parameter = "parameter",
+        /// Computed by the FMU from parameters during initialization.
+        CalculatedParameter = "calculatedParameter",
+        /// Set by the master before each step.
+        Input = "input",
+        /// Read by the master after each step.
+        Output = "output",
+        /// Internal value, readable for inspection (the default when the attribute is absent).
+        Local = "local",
+        /// The independent variable, time.
+        Independent = "independent",
+    }
 }
 
-named!(Causality, "one of parameter, calculatedParameter, input, output, local, independent", {
-    Parameter = "parameter",
-    CalculatedParameter = "calculatedParameter",
-    Input = "input",
-    Output = "output",
-    Local = "local",
-    Independent = "independent",
-});
-
-/// `variability`: when the value may change.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Variability {
-    /// Never changes.
-    Constant,
-    /// Fixed after initialization.
-    Fixed,
-    /// May be changed between steps (parameters only).
-    Tunable,
-    /// Changes only at communication points (the default of non-Real variables).
-    Discrete,
-    /// A Real that changes continuously (the default of Real variables).
-    Continuous,
+named! {
+    /// `variability`: when the value may change.
+    pub enum Variability {
+        /// Never changes.
+        Constant = "constant",
+        /// Fixed after initialization.
+        Fixed = "fixed",
+        /// May be changed between steps (parameters only).
+        Tunable = "tunable",
+        /// Changes only at communication points (the default of non-Real variables).
+        Discrete = "discrete",
+        /// A Real that changes continuously (the default of Real variables).
+        Continuous = "continuous",
+    }
 }
 
-named!(Variability, "one of constant, fixed, tunable, discrete, continuous", {
-    Constant = "constant",
-    Fixed = "fixed",
-    Tunable = "tunable",
-    Discrete = "discrete",
-    Continuous = "continuous",
-});
-
-/// `initial`: whether the start value is the initial value, a guess, or absent.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Initial {
-    /// The start value is the initial value.
-    Exact,
-    /// The start value is a guess the FMU may change during initialization.
-    Approx,
-    /// Computed during initialization; no start value.
-    Calculated,
+named! {
+    /// `initial`: whether the start value is the initial value, a guess, or absent.
+    pub enum Initial {
+        /// The start value is the initial value.
+        Exact = "exact",
+        /// The start value is a guess the FMU may change during initialization.
+        Approx = "approx",
+        /// Computed during initialization; no start value.
+        Calculated = "calculated",
+    }
 }
 
-named!(Initial, "one of exact, approx, calculated", {
-    Exact = "exact",
-    Approx = "approx",
-    Calculated = "calculated",
-});
-
-/// The four types of the C API; an `Enumeration` variable travels as an Integer.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum BaseType {
-    /// `fmi2Real` (double).
-    Real,
-    /// `fmi2Integer` (int).
-    Integer,
-    /// `fmi2Boolean` (int, 0 or 1).
-    Boolean,
-    /// `fmi2String` (NUL-terminated text).
-    String,
+named! {
+    /// The five type elements of a variable; the C API knows four types ([`BaseType`]), so an
+    /// importer that must tell an enumeration from an integer keeps this one.
+    pub enum VariableType {
+        /// `<Real>`.
+        Real = "Real",
+        /// `<Integer>`.
+        Integer = "Integer",
+        /// `<Boolean>`.
+        Boolean = "Boolean",
+        /// `<String>`.
+        String = "String",
+        /// `<Enumeration>`, exchanged as an Integer.
+        Enumeration = "Enumeration",
+    }
 }
 
-named!(BaseType, "one of Real, Integer, Boolean, String", {
-    Real = "Real",
-    Integer = "Integer",
-    Boolean = "Boolean",
-    String = "String",
-});
+impl VariableType {
+    /// The C API type a value of this type travels as.
+    pub fn base_type(self) -> BaseType {
+        match self {
+            VariableType::Real => BaseType::Real,
+            VariableType::Integer | VariableType::Enumeration => BaseType::Integer,
+            VariableType::Boolean => BaseType::Boolean,
+            VariableType::String => BaseType::String,
+        }
+    }
+}
+
+named! {
+    /// The four types of the C API; an `Enumeration` variable travels as an Integer.
+    pub enum BaseType {
+        /// `fmi2Real` (double).
+        Real = "Real",
+        /// `fmi2Integer` (int).
+        Integer = "Integer",
+        /// `fmi2Boolean` (int, 0 or 1).
+        Boolean = "Boolean",
+        /// `fmi2String` (NUL-terminated text).
+        String = "String",
+    }
+}
 
 /// `fmi2Status`, the result of every C function; ordered from best to worst.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -151,6 +170,7 @@ pub enum Status {
 
 impl Status {
     /// The status of a C return code, `None` for codes FMI 2.0 does not define.
+    #[inline]
     pub fn from_code(code: i32) -> Option<Self> {
         Some(match code {
             0 => Status::Ok,
@@ -197,6 +217,9 @@ mod tests {
         }
         for v in Variability::ALL {
             assert_eq!(Variability::from_text(&v.to_text()), Some(*v));
+        }
+        for t in VariableType::ALL {
+            assert_eq!(VariableType::parse(t.as_str()), Some(*t));
         }
         for i in Initial::ALL {
             assert_eq!(Initial::parse(i.as_str()), Some(*i));

@@ -10,7 +10,9 @@ pub use description::{
     BaseUnit, Category, CoSimulation, DefaultExperiment, LogCategories, ModelDescription,
     SimpleType, TypeDefinitions, Unit, UnitDefinitions,
 };
-pub use enums::{BaseType, Causality, FmuType, Initial, Status, StatusKind, Variability};
+pub use enums::{
+    BaseType, Causality, FmuType, Initial, Status, StatusKind, Variability, VariableType,
+};
 pub use structure::{ModelStructure, Unknown, Unknowns};
 pub use variables::{
     Boolean, EnumerationItem, EnumerationType, Integer, ModelVariables, Real, ScalarVariable,

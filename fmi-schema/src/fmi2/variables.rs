@@ -2,86 +2,48 @@
 
 use std::fmt;
 
-use serde::{Deserialize, Serialize};
-
-use super::enums::{BaseType, Causality, Initial, Variability};
+use super::enums::{BaseType, Causality, Initial, Variability, VariableType};
 use crate::attr::Attr;
 
-/// `<ModelVariables>`; a variable's 1-based position here is its ModelStructure index.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct ModelVariables {
-    /// `<ScalarVariable>` elements, in document order.
-    #[serde(
-        rename = "ScalarVariable",
-        default,
-        skip_serializing_if = "Vec::is_empty"
-    )]
-    pub variables: Vec<ScalarVariable>,
-}
+element! {
+    /// `<ModelVariables>`; a variable's 1-based position here is its ModelStructure index.
+    pub struct ModelVariables {
+        /// `<ScalarVariable>` elements, in document order.
+        "ScalarVariable" variables: Vec<ScalarVariable>,
+    }
 
-/// `<ScalarVariable>`: one variable and its one type element.
-///
-/// The five type elements are five options rather than one enum so that a reader can report
-/// a variable with none or several by name ([`ScalarVariable::type_element`]); a writer sets
-/// exactly one.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct ScalarVariable {
-    /// `name`, unique in the FMU.
-    #[serde(rename = "@name")]
-    pub name: String,
-    /// `valueReference`, the handle of every get/set call.
-    #[serde(rename = "@valueReference")]
-    pub value_reference: Attr<u32>,
-    /// `description`.
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub description: Option<String>,
-    /// `causality` (absent: local).
-    #[serde(
-        rename = "@causality",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub causality: Option<Attr<Causality>>,
-    /// `variability` (absent: continuous for Real, discrete otherwise).
-    #[serde(
-        rename = "@variability",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub variability: Option<Attr<Variability>>,
-    /// `initial` (absent: the default the standard's table gives for the causality).
-    #[serde(rename = "@initial", default, skip_serializing_if = "Option::is_none")]
-    pub initial: Option<Attr<Initial>>,
-    /// `canHandleMultipleSetPerTimeInstant` (model exchange).
-    #[serde(
-        rename = "@canHandleMultipleSetPerTimeInstant",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub can_handle_multiple_set_per_time_instant: Option<Attr<bool>>,
-    /// `<Real>`.
-    #[serde(rename = "Real", default, skip_serializing_if = "Option::is_none")]
-    pub real: Option<Real>,
-    /// `<Integer>`.
-    #[serde(rename = "Integer", default, skip_serializing_if = "Option::is_none")]
-    pub integer: Option<Integer>,
-    /// `<Boolean>`.
-    #[serde(rename = "Boolean", default, skip_serializing_if = "Option::is_none")]
-    pub boolean: Option<Boolean>,
-    /// `<String>`.
-    #[serde(rename = "String", default, skip_serializing_if = "Option::is_none")]
-    pub string: Option<StringType>,
-    /// `<Enumeration>`.
-    #[serde(
-        rename = "Enumeration",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub enumeration: Option<EnumerationType>,
+    /// `<ScalarVariable>`: one variable and its one type element.
+    ///
+    /// The five type elements are five options rather than one enum so that a reader can
+    /// report a variable with none or several by name ([`ScalarVariable::type_element`]); a
+    /// writer sets exactly one.
+    pub struct ScalarVariable {
+        /// `name`, unique in the FMU.
+        "@name" name: String,
+        /// `valueReference`, the handle of every get/set call.
+        "@valueReference" value_reference: Attr<u32>,
+        /// `description`.
+        "@description" description: Option<String>,
+        /// `causality` (absent: local).
+        "@causality" causality: Option<Attr<Causality>>,
+        /// `variability` (absent: continuous for Real, discrete otherwise).
+        "@variability" variability: Option<Attr<Variability>>,
+        /// `initial` (absent: the default the standard's table gives for the causality).
+        "@initial" initial: Option<Attr<Initial>>,
+        /// `canHandleMultipleSetPerTimeInstant` (model exchange).
+        "@canHandleMultipleSetPerTimeInstant"
+            can_handle_multiple_set_per_time_instant: Option<Attr<bool>>,
+        /// `<Real>`.
+        "Real" real: Option<Real>,
+        /// `<Integer>`.
+        "Integer" integer: Option<Integer>,
+        /// `<Boolean>`.
+        "Boolean" boolean: Option<Boolean>,
+        /// `<String>`.
+        "String" string: Option<StringType>,
+        /// `<Enumeration>`.
+        "Enumeration" enumeration: Option<EnumerationType>,
+    }
 }
 
 /// A variable without exactly one type element.
@@ -130,46 +92,48 @@ impl ScalarVariable {
 }
 
 impl TypeElement<'_> {
+    /// Which of the five elements it is.
+    pub fn kind(&self) -> VariableType {
+        match self {
+            TypeElement::Real(_) => VariableType::Real,
+            TypeElement::Integer(_) => VariableType::Integer,
+            TypeElement::Boolean(_) => VariableType::Boolean,
+            TypeElement::String(_) => VariableType::String,
+            TypeElement::Enumeration(_) => VariableType::Enumeration,
+        }
+    }
+
     /// The element's name.
     pub fn name(&self) -> &'static str {
-        match self {
-            TypeElement::Real(_) => "Real",
-            TypeElement::Integer(_) => "Integer",
-            TypeElement::Boolean(_) => "Boolean",
-            TypeElement::String(_) => "String",
-            TypeElement::Enumeration(_) => "Enumeration",
-        }
+        self.kind().as_str()
     }
 
     /// The C API type the value travels as (an enumeration as an Integer).
     pub fn base_type(&self) -> BaseType {
-        match self {
-            TypeElement::Real(_) => BaseType::Real,
-            TypeElement::Integer(_) | TypeElement::Enumeration(_) => BaseType::Integer,
-            TypeElement::Boolean(_) => BaseType::Boolean,
-            TypeElement::String(_) => BaseType::String,
-        }
+        self.kind().base_type()
     }
 
     /// The `start` attribute as written.
     pub fn start(&self) -> Option<&str> {
-        match self {
-            TypeElement::Real(t) => t.start.as_ref().map(Attr::text),
-            TypeElement::Integer(t) => t.start.as_ref().map(Attr::text),
-            TypeElement::Boolean(t) => t.start.as_ref().map(Attr::text),
-            TypeElement::String(t) => t.start.as_deref(),
-            TypeElement::Enumeration(t) => t.start.as_ref().map(Attr::text),
-        }
+        self.declared_type_and_start().1
     }
 
     /// The `declaredType` attribute.
     pub fn declared_type(&self) -> Option<&str> {
+        self.declared_type_and_start().0
+    }
+
+    /// The two attributes every type element has, `start` as written.
+    fn declared_type_and_start(&self) -> (Option<&str>, Option<&str>) {
+        fn text<T>(a: &Option<Attr<T>>) -> Option<&str> {
+            a.as_ref().map(Attr::text)
+        }
         match self {
-            TypeElement::Real(t) => t.declared_type.as_deref(),
-            TypeElement::Integer(t) => t.declared_type.as_deref(),
-            TypeElement::Boolean(t) => t.declared_type.as_deref(),
-            TypeElement::String(t) => t.declared_type.as_deref(),
-            TypeElement::Enumeration(t) => t.declared_type.as_deref(),
+            TypeElement::Real(t) => (t.declared_type.as_deref(), text(&t.start)),
+            TypeElement::Integer(t) => (t.declared_type.as_deref(), text(&t.start)),
+            TypeElement::Boolean(t) => (t.declared_type.as_deref(), text(&t.start)),
+            TypeElement::String(t) => (t.declared_type.as_deref(), t.start.as_deref()),
+            TypeElement::Enumeration(t) => (t.declared_type.as_deref(), text(&t.start)),
         }
     }
 
@@ -188,162 +152,90 @@ impl fmt::Display for TypeElement<'_> {
     }
 }
 
-/// `<Real>`.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Real {
-    /// `declaredType`: a SimpleType's name.
-    #[serde(
-        rename = "@declaredType",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub declared_type: Option<String>,
-    /// `quantity`.
-    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
-    pub quantity: Option<String>,
-    /// `unit`: a UnitDefinitions unit's name.
-    #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
-    pub unit: Option<String>,
-    /// `displayUnit`.
-    #[serde(
-        rename = "@displayUnit",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub display_unit: Option<String>,
-    /// `relativeQuantity`.
-    #[serde(
-        rename = "@relativeQuantity",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub relative_quantity: Option<Attr<bool>>,
-    /// `min`.
-    #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
-    pub min: Option<Attr<f64>>,
-    /// `max`.
-    #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
-    pub max: Option<Attr<f64>>,
-    /// `nominal`.
-    #[serde(rename = "@nominal", default, skip_serializing_if = "Option::is_none")]
-    pub nominal: Option<Attr<f64>>,
-    /// `unbounded`.
-    #[serde(
-        rename = "@unbounded",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub unbounded: Option<Attr<bool>>,
-    /// `start`.
-    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
-    pub start: Option<Attr<f64>>,
-    /// `derivative`: index of the state this is the derivative of (model exchange).
-    #[serde(
-        rename = "@derivative",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub derivative: Option<Attr<u32>>,
-    /// `reinit` (model exchange).
-    #[serde(rename = "@reinit", default, skip_serializing_if = "Option::is_none")]
-    pub reinit: Option<Attr<bool>>,
-}
+element! {
+    /// `<Real>`.
+    pub struct Real {
+        /// `declaredType`: a SimpleType's name.
+        "@declaredType" declared_type: Option<String>,
+        /// `quantity`.
+        "@quantity" quantity: Option<String>,
+        /// `unit`: a UnitDefinitions unit's name.
+        "@unit" unit: Option<String>,
+        /// `displayUnit`.
+        "@displayUnit" display_unit: Option<String>,
+        /// `relativeQuantity`.
+        "@relativeQuantity" relative_quantity: Option<Attr<bool>>,
+        /// `min`.
+        "@min" min: Option<Attr<f64>>,
+        /// `max`.
+        "@max" max: Option<Attr<f64>>,
+        /// `nominal`.
+        "@nominal" nominal: Option<Attr<f64>>,
+        /// `unbounded`.
+        "@unbounded" unbounded: Option<Attr<bool>>,
+        /// `start`.
+        "@start" start: Option<Attr<f64>>,
+        /// `derivative`: index of the state this is the derivative of (model exchange).
+        "@derivative" derivative: Option<Attr<u32>>,
+        /// `reinit` (model exchange).
+        "@reinit" reinit: Option<Attr<bool>>,
+    }
 
-/// `<Integer>`.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Integer {
-    /// `declaredType`.
-    #[serde(
-        rename = "@declaredType",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub declared_type: Option<String>,
-    /// `quantity`.
-    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
-    pub quantity: Option<String>,
-    /// `min`.
-    #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
-    pub min: Option<Attr<i32>>,
-    /// `max`.
-    #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
-    pub max: Option<Attr<i32>>,
-    /// `start`.
-    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
-    pub start: Option<Attr<i32>>,
-}
+    /// `<Integer>`.
+    pub struct Integer {
+        /// `declaredType`.
+        "@declaredType" declared_type: Option<String>,
+        /// `quantity`.
+        "@quantity" quantity: Option<String>,
+        /// `min`.
+        "@min" min: Option<Attr<i32>>,
+        /// `max`.
+        "@max" max: Option<Attr<i32>>,
+        /// `start`.
+        "@start" start: Option<Attr<i32>>,
+    }
 
-/// `<Boolean>`.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Boolean {
-    /// `declaredType`.
-    #[serde(
-        rename = "@declaredType",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub declared_type: Option<String>,
-    /// `start`.
-    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
-    pub start: Option<Attr<bool>>,
-}
+    /// `<Boolean>`.
+    pub struct Boolean {
+        /// `declaredType`.
+        "@declaredType" declared_type: Option<String>,
+        /// `start`.
+        "@start" start: Option<Attr<bool>>,
+    }
 
-/// `<String>`.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct StringType {
-    /// `declaredType`.
-    #[serde(
-        rename = "@declaredType",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub declared_type: Option<String>,
-    /// `start`.
-    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
-    pub start: Option<String>,
-}
+    /// `<String>`.
+    pub struct StringType {
+        /// `declaredType`.
+        "@declaredType" declared_type: Option<String>,
+        /// `start`.
+        "@start" start: Option<String>,
+    }
 
-/// `<Enumeration>` of a variable, or of a SimpleType with its items.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct EnumerationType {
-    /// `declaredType` (required on a variable).
-    #[serde(
-        rename = "@declaredType",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub declared_type: Option<String>,
-    /// `quantity`.
-    #[serde(rename = "@quantity", default, skip_serializing_if = "Option::is_none")]
-    pub quantity: Option<String>,
-    /// `min`.
-    #[serde(rename = "@min", default, skip_serializing_if = "Option::is_none")]
-    pub min: Option<Attr<i32>>,
-    /// `max`.
-    #[serde(rename = "@max", default, skip_serializing_if = "Option::is_none")]
-    pub max: Option<Attr<i32>>,
-    /// `start`.
-    #[serde(rename = "@start", default, skip_serializing_if = "Option::is_none")]
-    pub start: Option<Attr<i32>>,
-    /// `<Item>` elements (type definitions only).
-    #[serde(rename = "Item", default, skip_serializing_if = "Vec::is_empty")]
-    pub items: Vec<EnumerationItem>,
-}
+    /// `<Enumeration>` of a variable, or of a SimpleType with its items.
+    pub struct EnumerationType {
+        /// `declaredType` (required on a variable).
+        "@declaredType" declared_type: Option<String>,
+        /// `quantity`.
+        "@quantity" quantity: Option<String>,
+        /// `min`.
+        "@min" min: Option<Attr<i32>>,
+        /// `max`.
+        "@max" max: Option<Attr<i32>>,
+        /// `start`.
+        "@start" start: Option<Attr<i32>>,
+        /// `<Item>` elements (type definitions only).
+        "Item" items: Vec<EnumerationItem>,
+    }
 
-/// `<Item>` of an enumeration type.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct EnumerationItem {
-    /// `name` (read as empty when missing: an importer exchanges the value).
-    #[serde(rename = "@name", default)]
-    pub name: String,
-    /// `value`.
-    #[serde(rename = "@value", default)]
-    pub value: Attr<i32>,
-    /// `description`.
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub description: Option<String>,
+    /// `<Item>` of an enumeration type.
+    pub struct EnumerationItem {
+        /// `name` (read as empty when missing: an importer exchanges the value).
+        #[serde(default)]
+        "@name" name: String,
+        /// `value`.
+        #[serde(default)]
+        "@value" value: Attr<i32>,
+        /// `description`.
+        "@description" description: Option<String>,
+    }
 }

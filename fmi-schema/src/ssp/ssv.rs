@@ -1,40 +1,23 @@
 //! `<ssv:ParameterSet>`: named parameter values, in a `.ssv` file or inline in a binding.
 
-use serde::{Deserialize, Serialize};
-
 use crate::attr::Attr;
+use crate::fmi2::VariableType;
 use crate::xml::{self, ReadError, WriteError};
 
-/// The root of a `.ssv` file.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct ParameterSet {
-    /// `version`: "1.0".
-    #[serde(rename = "@version", default, skip_serializing_if = "Option::is_none")]
-    pub version: Option<String>,
-    /// `name`.
-    #[serde(rename = "@name", default, skip_serializing_if = "Option::is_none")]
-    pub name: Option<String>,
-    /// The `ssv:` namespace declaration.
-    #[serde(
-        rename = "@xmlns:ssv",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub xmlns_ssv: Option<String>,
-    /// The `ssc:` namespace declaration.
-    #[serde(
-        rename = "@xmlns:ssc",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub xmlns_ssc: Option<String>,
-    /// `<ssv:Parameters>`.
-    #[serde(
-        rename(serialize = "ssv:Parameters", deserialize = "Parameters"),
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub parameters: Option<Parameters>,
+element! {
+    /// The root of a `.ssv` file.
+    pub struct ParameterSet {
+        /// `version`: "1.0".
+        "@version" version: Option<String>,
+        /// `name`.
+        "@name" name: Option<String>,
+        /// The `ssv:` namespace declaration.
+        "@xmlns:ssv" xmlns_ssv: Option<String>,
+        /// The `ssc:` namespace declaration.
+        "@xmlns:ssc" xmlns_ssc: Option<String>,
+        /// `<ssv:Parameters>`.
+        "ssv:Parameters" | "Parameters" parameters: Option<Parameters>,
+    }
 }
 
 impl ParameterSet {
@@ -49,69 +32,33 @@ impl ParameterSet {
     }
 }
 
-/// `<ssv:Parameters>`.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Parameters {
-    /// `<ssv:Parameter>` elements.
-    #[serde(
-        rename(serialize = "ssv:Parameter", deserialize = "Parameter"),
-        default,
-        skip_serializing_if = "Vec::is_empty"
-    )]
-    pub parameters: Vec<Parameter>,
-}
+element! {
+    /// `<ssv:Parameters>`.
+    pub struct Parameters {
+        /// `<ssv:Parameter>` elements.
+        "ssv:Parameter" | "Parameter" parameters: Vec<Parameter>,
+    }
 
-/// `<ssv:Parameter>`: a name and one value element.
-///
-/// As for FMI variables, the value elements are options so that a reader can name a
-/// parameter with none or several ([`Parameter::value`]).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Parameter {
-    /// `name`: the variable's name (after the binding's prefix).
-    #[serde(rename = "@name")]
-    pub name: String,
-    /// `description`.
-    #[serde(
-        rename = "@description",
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub description: Option<String>,
-    /// `<ssv:Real>`.
-    #[serde(
-        rename(serialize = "ssv:Real", deserialize = "Real"),
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub real: Option<RealValue>,
-    /// `<ssv:Integer>`.
-    #[serde(
-        rename(serialize = "ssv:Integer", deserialize = "Integer"),
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub integer: Option<IntegerValue>,
-    /// `<ssv:Boolean>`.
-    #[serde(
-        rename(serialize = "ssv:Boolean", deserialize = "Boolean"),
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub boolean: Option<BooleanValue>,
-    /// `<ssv:String>`.
-    #[serde(
-        rename(serialize = "ssv:String", deserialize = "String"),
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub string: Option<StringValue>,
-    /// `<ssv:Enumeration>`.
-    #[serde(
-        rename(serialize = "ssv:Enumeration", deserialize = "Enumeration"),
-        default,
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub enumeration: Option<EnumerationValue>,
+    /// `<ssv:Parameter>`: a name and one value element.
+    ///
+    /// As for FMI variables, the value elements are options so that a reader can name a
+    /// parameter with none or several ([`Parameter::value`]).
+    pub struct Parameter {
+        /// `name`: the variable's name (after the binding's prefix).
+        "@name" name: String,
+        /// `description`.
+        "@description" description: Option<String>,
+        /// `<ssv:Real>`.
+        "ssv:Real" | "Real" real: Option<RealValue>,
+        /// `<ssv:Integer>`.
+        "ssv:Integer" | "Integer" integer: Option<IntegerValue>,
+        /// `<ssv:Boolean>`.
+        "ssv:Boolean" | "Boolean" boolean: Option<BooleanValue>,
+        /// `<ssv:String>`.
+        "ssv:String" | "String" string: Option<StringValue>,
+        /// `<ssv:Enumeration>`.
+        "ssv:Enumeration" | "Enumeration" enumeration: Option<EnumerationValue>,
+    }
 }
 
 /// A parameter without exactly one value element.
@@ -141,14 +88,23 @@ pub enum ParameterValue<'a> {
 }
 
 impl ParameterValue<'_> {
+    /// The type the element names (SSP's value types are FMI 2.0's).
+    pub fn kind(&self) -> VariableType {
+        self.kind_and_text().0
+    }
+
     /// The `value` attribute as written.
     pub fn text(&self) -> &str {
+        self.kind_and_text().1
+    }
+
+    fn kind_and_text(&self) -> (VariableType, &str) {
         match self {
-            ParameterValue::Real(v) => v.value.text(),
-            ParameterValue::Integer(v) => v.value.text(),
-            ParameterValue::Boolean(v) => v.value.text(),
-            ParameterValue::String(v) => &v.value,
-            ParameterValue::Enumeration(v) => &v.value,
+            ParameterValue::Real(v) => (VariableType::Real, v.value.text()),
+            ParameterValue::Integer(v) => (VariableType::Integer, v.value.text()),
+            ParameterValue::Boolean(v) => (VariableType::Boolean, v.value.text()),
+            ParameterValue::String(v) => (VariableType::String, &v.value),
+            ParameterValue::Enumeration(v) => (VariableType::Enumeration, &v.value),
         }
     }
 }
@@ -217,48 +173,38 @@ impl Parameter {
     }
 }
 
-/// `<ssv:Real>`.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct RealValue {
-    /// `value`.
-    #[serde(rename = "@value")]
-    pub value: Attr<f64>,
-    /// `unit`.
-    #[serde(rename = "@unit", default, skip_serializing_if = "Option::is_none")]
-    pub unit: Option<String>,
-}
+element! {
+    /// `<ssv:Real>`.
+    pub struct RealValue {
+        /// `value`.
+        "@value" value: Attr<f64>,
+        /// `unit`.
+        "@unit" unit: Option<String>,
+    }
 
-/// `<ssv:Integer>`.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct IntegerValue {
-    /// `value`.
-    #[serde(rename = "@value")]
-    pub value: Attr<i32>,
-}
+    /// `<ssv:Integer>`.
+    pub struct IntegerValue {
+        /// `value`.
+        "@value" value: Attr<i32>,
+    }
 
-/// `<ssv:Boolean>`.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct BooleanValue {
-    /// `value`.
-    #[serde(rename = "@value")]
-    pub value: Attr<bool>,
-}
+    /// `<ssv:Boolean>`.
+    pub struct BooleanValue {
+        /// `value`.
+        "@value" value: Attr<bool>,
+    }
 
-/// `<ssv:String>`.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct StringValue {
-    /// `value`.
-    #[serde(rename = "@value")]
-    pub value: String,
-}
+    /// `<ssv:String>`.
+    pub struct StringValue {
+        /// `value`.
+        "@value" value: String,
+    }
 
-/// `<ssv:Enumeration>`: SSP 1.0 gives the item's name; some tools write its integer.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct EnumerationValue {
-    /// `value`.
-    #[serde(rename = "@value")]
-    pub value: String,
-    /// `name`: the enumeration type's name.
-    #[serde(rename = "@name", default, skip_serializing_if = "Option::is_none")]
-    pub name: Option<String>,
+    /// `<ssv:Enumeration>`: SSP 1.0 gives the item's name; some tools write its integer.
+    pub struct EnumerationValue {
+        /// `value`.
+        "@value" value: String,
+        /// `name`: the enumeration type's name.
+        "@name" name: Option<String>,
+    }
 }

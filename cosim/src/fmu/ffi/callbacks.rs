@@ -1,37 +1,27 @@
-//! fmi2CallbackFunctions: the C logger (logger.c) formats each message and hands it to
-//! [`log_sink`], which keeps the last warning-or-worse line so a failed call can quote it.
+//! The fmi2CallbackFunctions an instance is given: the C logger (logger.c) formats each message
+//! and hands it to [`log_sink`], which keeps the last warning-or-worse line so a failed call can
+//! quote it; memory comes from the C heap.
 
-use std::ffi::{c_char, c_int, c_void, CStr};
+use std::ffi::{c_void, CStr};
 use std::sync::Mutex;
 
-type Logger =
-    unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char, ...);
-
-/// fmi2CallbackFunctions, laid out as in fmi2FunctionTypes.h.
-#[repr(C)]
-pub(super) struct CallbackFunctions {
-    logger: Logger,
-    allocate_memory: unsafe extern "C" fn(libc::size_t, libc::size_t) -> *mut c_void,
-    free_memory: unsafe extern "C" fn(*mut c_void),
-    step_finished: Option<unsafe extern "C" fn(*mut c_void, c_int)>,
-    component_environment: *mut c_void,
-}
+use fmi_schema::fmi2::c::{CallbackFunctions, ComponentEnvironment, FmiStatus, FmiString};
 
 /// Mirrors `cosim_log_sink` in logger.c.
 #[repr(C)]
 struct LogSink {
-    sink: extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char),
+    sink: extern "C" fn(*mut c_void, FmiString, FmiStatus, FmiString, FmiString),
     context: *mut c_void,
 }
 
 extern "C" {
     /// The variadic logger compiled from logger.c by build.rs.
     fn cosim_fmi2_logger(
-        env: *mut c_void,
-        instance: *const c_char,
-        status: c_int,
-        category: *const c_char,
-        message: *const c_char,
+        env: ComponentEnvironment,
+        instance: FmiString,
+        status: FmiStatus,
+        category: FmiString,
+        message: FmiString,
         ...
     );
 }
@@ -45,12 +35,12 @@ struct LogState {
 
 extern "C" fn log_sink(
     context: *mut c_void,
-    instance: *const c_char,
-    status: c_int,
-    category: *const c_char,
-    message: *const c_char,
+    instance: FmiString,
+    status: FmiStatus,
+    category: FmiString,
+    message: FmiString,
 ) {
-    let text = |p: *const c_char| {
+    let text = |p: FmiString| {
         if p.is_null() {
             String::new()
         } else {
@@ -91,9 +81,9 @@ impl Callbacks {
             context: (&*log as *const Mutex<LogState>).cast_mut().cast(),
         });
         let functions = Box::new(CallbackFunctions {
-            logger: cosim_fmi2_logger,
-            allocate_memory: libc::calloc,
-            free_memory: libc::free,
+            logger: Some(cosim_fmi2_logger),
+            allocate_memory: Some(libc::calloc),
+            free_memory: Some(libc::free),
             step_finished: None,
             component_environment: (&mut *sink as *mut LogSink).cast(),
         });

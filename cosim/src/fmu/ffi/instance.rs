@@ -1,12 +1,14 @@
 //! [`FmuInstance`]: one fmi2Component behind the safe [`Slave`] trait.
 
-use std::ffi::{c_char, c_int, c_void, CString};
+use std::ffi::{c_void, CString};
 use std::ptr::NonNull;
 use std::rc::Rc;
 
+use fmi_schema::fmi2::c::{FmiBoolean, FmiStatus, FmiString, FmuState, FMI_FALSE};
+use fmi_schema::fmi2::Status as FmiStatusCode;
+
 use super::callbacks::Callbacks;
 use super::library::{Fmu, StateFunctions};
-use super::FmuState;
 use crate::master::{Slave, SlaveDescription, SlaveError, SlaveResult, StateIndex, Status};
 
 /// One fmi2Component. Dropping it frees the states it saved, then calls fmi2FreeInstance
@@ -38,13 +40,13 @@ impl FmuInstance {
         &self.fmu
     }
 
-    fn check(&mut self, call: &'static str, status: c_int) -> SlaveResult {
-        let status = match status {
-            0 | 1 => return Ok(()),
-            2 => Status::Discard,
-            3 => Status::Error,
-            5 => Status::Pending,
-            _ => Status::Fatal,
+    fn check(&mut self, call: &'static str, status: FmiStatus) -> SlaveResult {
+        let status = match FmiStatusCode::from_code(status) {
+            Some(FmiStatusCode::Ok | FmiStatusCode::Warning) => return Ok(()),
+            Some(FmiStatusCode::Discard) => Status::Discard,
+            Some(FmiStatusCode::Error) => Status::Error,
+            Some(FmiStatusCode::Pending) => Status::Pending,
+            Some(FmiStatusCode::Fatal) | None => Status::Fatal,
         };
         self.fatal |= status == Status::Fatal;
         let message = self.callbacks.take_last_problem();
@@ -113,10 +115,10 @@ impl Slave for FmuInstance {
         let s = unsafe {
             (self.fmu.functions.setup_experiment)(
                 self.component.as_ptr(),
-                0,
+                FMI_FALSE,
                 0.0,
                 start_time,
-                c_int::from(stop_time.is_some()),
+                FmiBoolean::from(stop_time.is_some()),
                 stop_time.unwrap_or(0.0),
             )
         };
@@ -217,7 +219,7 @@ impl Slave for FmuInstance {
             .iter()
             .map(|v| CString::new(v.replace('\0', "")).unwrap_or_default())
             .collect();
-        let ptrs: Vec<*const c_char> = owned.iter().map(|c| c.as_ptr()).collect();
+        let ptrs: Vec<FmiString> = owned.iter().map(|c| c.as_ptr()).collect();
         // SAFETY: ptrs holds vrs.len() NUL-terminated strings that outlive the call.
         let s = unsafe {
             (self.fmu.functions.set_string)(
@@ -231,7 +233,7 @@ impl Slave for FmuInstance {
     }
     fn do_step(&mut self, time: f64, step: f64) -> SlaveResult {
         // While a state is saved the master may go back to it: the FMU must keep what that needs.
-        let no_earlier_state = c_int::from(self.states.iter().all(Option::is_none));
+        let no_earlier_state = FmiBoolean::from(self.states.iter().all(Option::is_none));
         // SAFETY: live component; scalar arguments only.
         let s = unsafe {
             (self.fmu.functions.do_step)(self.component.as_ptr(), time, step, no_earlier_state)

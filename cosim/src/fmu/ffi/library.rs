@@ -1,13 +1,18 @@
 //! Loading the shared library and resolving every fmi2 function the master calls.
 
-use std::ffi::{c_char, c_int, c_void, CStr, CString};
+use std::ffi::{c_int, c_void, CStr, CString};
 use std::path::Path;
 use std::ptr::NonNull;
 use std::rc::Rc;
 
-use super::callbacks::{CallbackFunctions, Callbacks};
+use fmi_schema::fmi2::c::{
+    CallbackFunctions, Component, FmiBoolean, FmiInteger, FmiReal, FmiStatus, FmiString, FmuState,
+    ValueReference, FMI_FALSE,
+};
+use fmi_schema::fmi2::FmuType;
+
+use super::callbacks::Callbacks;
 use super::instance::FmuInstance;
-use super::{Component, FmuState};
 use crate::fmu::adapt::slave_description;
 use crate::fmu::archive::FmuArchive;
 use crate::fmu::error::FmuError;
@@ -37,28 +42,28 @@ macro_rules! fmi_functions {
 }
 
 fmi_functions! {
-    get_version: "fmi2GetVersion" => unsafe extern "C" fn() -> *const c_char,
-    get_types_platform: "fmi2GetTypesPlatform" => unsafe extern "C" fn() -> *const c_char,
-    instantiate: "fmi2Instantiate" => unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const CallbackFunctions, c_int, c_int) -> Component,
+    get_version: "fmi2GetVersion" => unsafe extern "C" fn() -> FmiString,
+    get_types_platform: "fmi2GetTypesPlatform" => unsafe extern "C" fn() -> FmiString,
+    instantiate: "fmi2Instantiate" => unsafe extern "C" fn(FmiString, c_int, FmiString, FmiString, *const CallbackFunctions, FmiBoolean, FmiBoolean) -> Component,
     free_instance: "fmi2FreeInstance" => unsafe extern "C" fn(Component),
-    setup_experiment: "fmi2SetupExperiment" => unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int,
-    enter_initialization_mode: "fmi2EnterInitializationMode" => unsafe extern "C" fn(Component) -> c_int,
-    exit_initialization_mode: "fmi2ExitInitializationMode" => unsafe extern "C" fn(Component) -> c_int,
-    terminate: "fmi2Terminate" => unsafe extern "C" fn(Component) -> c_int,
-    get_real: "fmi2GetReal" => unsafe extern "C" fn(Component, *const u32, usize, *mut f64) -> c_int,
-    set_real: "fmi2SetReal" => unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> c_int,
-    get_integer: "fmi2GetInteger" => unsafe extern "C" fn(Component, *const u32, usize, *mut c_int) -> c_int,
-    set_integer: "fmi2SetInteger" => unsafe extern "C" fn(Component, *const u32, usize, *const c_int) -> c_int,
-    get_boolean: "fmi2GetBoolean" => unsafe extern "C" fn(Component, *const u32, usize, *mut c_int) -> c_int,
-    set_boolean: "fmi2SetBoolean" => unsafe extern "C" fn(Component, *const u32, usize, *const c_int) -> c_int,
-    set_string: "fmi2SetString" => unsafe extern "C" fn(Component, *const u32, usize, *const *const c_char) -> c_int,
-    do_step: "fmi2DoStep" => unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int,
+    setup_experiment: "fmi2SetupExperiment" => unsafe extern "C" fn(Component, FmiBoolean, FmiReal, FmiReal, FmiBoolean, FmiReal) -> FmiStatus,
+    enter_initialization_mode: "fmi2EnterInitializationMode" => unsafe extern "C" fn(Component) -> FmiStatus,
+    exit_initialization_mode: "fmi2ExitInitializationMode" => unsafe extern "C" fn(Component) -> FmiStatus,
+    terminate: "fmi2Terminate" => unsafe extern "C" fn(Component) -> FmiStatus,
+    get_real: "fmi2GetReal" => unsafe extern "C" fn(Component, *const ValueReference, usize, *mut FmiReal) -> FmiStatus,
+    set_real: "fmi2SetReal" => unsafe extern "C" fn(Component, *const ValueReference, usize, *const FmiReal) -> FmiStatus,
+    get_integer: "fmi2GetInteger" => unsafe extern "C" fn(Component, *const ValueReference, usize, *mut FmiInteger) -> FmiStatus,
+    set_integer: "fmi2SetInteger" => unsafe extern "C" fn(Component, *const ValueReference, usize, *const FmiInteger) -> FmiStatus,
+    get_boolean: "fmi2GetBoolean" => unsafe extern "C" fn(Component, *const ValueReference, usize, *mut FmiBoolean) -> FmiStatus,
+    set_boolean: "fmi2SetBoolean" => unsafe extern "C" fn(Component, *const ValueReference, usize, *const FmiBoolean) -> FmiStatus,
+    set_string: "fmi2SetString" => unsafe extern "C" fn(Component, *const ValueReference, usize, *const FmiString) -> FmiStatus,
+    do_step: "fmi2DoStep" => unsafe extern "C" fn(Component, FmiReal, FmiReal, FmiBoolean) -> FmiStatus,
 }
 
 /// fmi2GetFMUstate and fmi2FreeFMUstate.
-type StateOut = unsafe extern "C" fn(Component, *mut FmuState) -> c_int;
+type StateOut = unsafe extern "C" fn(Component, *mut FmuState) -> FmiStatus;
 /// fmi2SetFMUstate.
-type StateIn = unsafe extern "C" fn(Component, FmuState) -> c_int;
+type StateIn = unsafe extern "C" fn(Component, FmuState) -> FmiStatus;
 
 /// The FMU state functions, resolved only if the binary exports them: an FMU that cannot save
 /// its state still loads, and [`crate::master::Slave::save_state`] then says why it fails.
@@ -218,12 +223,12 @@ impl Fmu {
         let raw = unsafe {
             (self.functions.instantiate)(
                 c_name.as_ptr(),
-                1,
+                FmuType::CoSimulation as c_int,
                 c_guid.as_ptr(),
                 c_uri.as_ptr(),
                 callbacks.as_ptr(),
-                0,
-                c_int::from(logging),
+                FMI_FALSE,
+                FmiBoolean::from(logging),
             )
         };
         let component = NonNull::new(raw).ok_or_else(|| fail(callbacks.take_last_problem()))?;

@@ -10,8 +10,3 @@ mod library;
 
 pub use instance::FmuInstance;
 pub use library::Fmu;
-
-/// fmi2Component.
-type Component = *mut std::ffi::c_void;
-/// fmi2FMUstate.
-type FmuState = *mut std::ffi::c_void;
