@@ -26,22 +26,15 @@ use cosim::observe::{CsvWriter, Observer};
 const STEPS: u64 = 78_000;
 const H: f64 = 0.005;
 
-fn var(c: &str, v: &str) -> VarRef {
-    VarRef {
-        component: c.into(),
-        variable: v.into(),
-    }
-}
-
 fn chain() -> Vec<Connection> {
     vec![
         Connection {
-            from: var("a", "x"),
-            to: var("b", "F"),
+            from: VarRef::new("a", "x"),
+            to: VarRef::new("b", "F"),
         },
         Connection {
-            from: var("b", "x"),
-            to: var("c", "F"),
+            from: VarRef::new("b", "x"),
+            to: VarRef::new("c", "F"),
         },
     ]
 }
@@ -139,12 +132,11 @@ fn main() {
     );
 
     let fmu = Fmu::load(&common::fixture_fmu()).expect("fixture FMU loads");
-    let x0 = [ParamSetting {
-        target: var("a", "x0"),
-        value: "0.1".into(),
-        declared: None,
-        origin: "bench".into(),
-    }];
+    let x0 = [ParamSetting::untyped(
+        VarRef::new("a", "x0"),
+        "0.1",
+        "bench",
+    )];
     let through_fmi = best_of_five(|| run_sim(fmus(&fmu), &x0, &mut []));
     let in_proc = best_of_five(|| run_sim(in_process(), &x0, &mut []));
     let native = best_of_five(direct);

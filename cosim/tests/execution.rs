@@ -14,15 +14,6 @@ use cosim::master::mock::MockSlave;
 use cosim::master::{Algorithm, ParamSetting, Slave, Status, Value, VarRef};
 use cosim::observe::{Observer, TimeSeries};
 
-fn setting(component: &str, variable: &str, value: &str, origin: &str) -> ParamSetting {
-    ParamSetting {
-        target: VarRef::new(component, variable),
-        value: value.into(),
-        declared: None,
-        origin: origin.into(),
-    }
-}
-
 fn ssp(path: &Path) -> System {
     System::load(&Source::Ssp(path.to_path_buf())).unwrap()
 }
@@ -51,7 +42,14 @@ fn parameter_sets_apply_in_order_and_the_last_value_wins() {
     let system = ssp(&ssd);
     for (overrides, x0) in [
         (vec![], 0.2),
-        (vec![setting("osc", "x0", "0.3", "--param")], 0.3),
+        (
+            vec![ParamSetting::untyped(
+                VarRef::new("osc", "x0"),
+                "0.3",
+                "--param",
+            )],
+            0.3,
+        ),
     ] {
         let execution = Execution::new(&system)
             .parameter_file(&ssv)

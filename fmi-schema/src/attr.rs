@@ -114,25 +114,22 @@ impl AttrValue for f64 {
     }
 }
 
-impl AttrValue for i32 {
-    const EXPECTED: &'static str = "an integer";
-    fn to_text(&self) -> String {
-        self.to_string()
-    }
-    fn from_text(text: &str) -> Option<Self> {
-        text.trim().parse().ok()
-    }
+/// Integers are written and read as Rust writes and reads them.
+macro_rules! integer {
+    ($($ty:ty => $expected:literal),*) => {$(
+        impl AttrValue for $ty {
+            const EXPECTED: &'static str = $expected;
+            fn to_text(&self) -> String {
+                self.to_string()
+            }
+            fn from_text(text: &str) -> Option<Self> {
+                text.trim().parse().ok()
+            }
+        }
+    )*};
 }
 
-impl AttrValue for u32 {
-    const EXPECTED: &'static str = "an unsigned integer";
-    fn to_text(&self) -> String {
-        self.to_string()
-    }
-    fn from_text(text: &str) -> Option<Self> {
-        text.trim().parse().ok()
-    }
-}
+integer!(i32 => "an integer", u32 => "an unsigned integer");
 
 impl AttrValue for bool {
     const EXPECTED: &'static str = "a boolean";

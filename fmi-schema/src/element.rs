@@ -1,4 +1,5 @@
-//! `element!`: the documents' elements declared one line a field.
+//! `element!`: the documents' elements declared one line a field, and what reading them
+//! shares.
 //!
 //! Spelled out, every optional attribute of the standards takes the same three serde options
 //! (its XML name, absent reads as `None`, `None` is left out), which buried each structure's
@@ -45,4 +46,16 @@ macro_rules! element {
     (@type $head:tt [$($done:tt)*] [$($attrs:tt)*] $field:ident : $t:ty, $($rest:tt)*) => {
         element!(@fields $head [$($done)* $($attrs)* pub $field: $t,] $($rest)*);
     };
+}
+
+/// The one element present among `all`, the alternatives the standard allows in one place
+/// (the type element of a variable, the value of a parameter); `missing` or `several` when a
+/// document has none or more than one.
+pub(crate) fn exactly_one<T, E>(all: [Option<T>; 5], missing: E, several: E) -> Result<T, E> {
+    let mut present = all.into_iter().flatten();
+    match (present.next(), present.next()) {
+        (Some(t), None) => Ok(t),
+        (None, _) => Err(missing),
+        (Some(_), Some(_)) => Err(several),
+    }
 }

@@ -28,10 +28,11 @@
 
 #[macro_use]
 mod element;
+#[macro_use]
+pub mod xml;
 
 mod attr;
 pub mod fmi2;
 pub mod ssp;
-pub mod xml;
 
 pub use attr::{Attr, AttrError, AttrValue, Indices};

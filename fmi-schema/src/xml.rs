@@ -39,3 +39,20 @@ pub fn write<T: Serialize>(root: &str, value: &T) -> Result<String, WriteError> 
 pub fn read<T: DeserializeOwned>(text: &str) -> Result<T, ReadError> {
     quick_xml::de::from_str(text).map_err(|e| ReadError(e.to_string()))
 }
+
+/// Gives the root structure of a document its `to_xml` and `from_xml`.
+macro_rules! document {
+    ($ty:ident, $root:literal, $file:literal) => {
+        impl $ty {
+            /// The document's text, with the XML declaration.
+            pub fn to_xml(&self) -> Result<String, $crate::xml::WriteError> {
+                $crate::xml::write($root, self)
+            }
+
+            #[doc = concat!("Reads ", $file, ".")]
+            pub fn from_xml(text: &str) -> Result<Self, $crate::xml::ReadError> {
+                $crate::xml::read(text)
+            }
+        }
+    };
+}

@@ -44,6 +44,18 @@ pub struct ParamSetting {
     pub origin: String,
 }
 
+impl ParamSetting {
+    /// A value written without a type (a command-line flag): it is read as the variable's.
+    pub fn untyped(target: VarRef, value: &str, origin: &str) -> Self {
+        ParamSetting {
+            target,
+            value: value.to_string(),
+            declared: None,
+            origin: origin.to_string(),
+        }
+    }
+}
+
 /// A typed value to set.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Value {

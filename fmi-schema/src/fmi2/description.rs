@@ -9,7 +9,6 @@
 use super::structure::ModelStructure;
 use super::variables::{Boolean, EnumerationType, Integer, ModelVariables, Real, StringType};
 use crate::attr::Attr;
-use crate::xml::{self, ReadError, WriteError};
 
 element! {
     /// `<fmiModelDescription>`, the root of modelDescription.xml.
@@ -56,17 +55,11 @@ element! {
     }
 }
 
-impl ModelDescription {
-    /// The document's text, with the XML declaration.
-    pub fn to_xml(&self) -> Result<String, WriteError> {
-        xml::write("fmiModelDescription", self)
-    }
-
-    /// Reads a modelDescription.xml.
-    pub fn from_xml(text: &str) -> Result<Self, ReadError> {
-        xml::read(text)
-    }
-}
+document!(
+    ModelDescription,
+    "fmiModelDescription",
+    "a modelDescription.xml"
+);
 
 element! {
     /// `<CoSimulation>`: the identifier of the binary and the capability flags.

@@ -4,6 +4,7 @@ use std::fmt;
 
 use super::enums::{BaseType, Causality, Initial, Variability, VariableType};
 use crate::attr::Attr;
+use crate::element::exactly_one;
 
 element! {
     /// `<ModelVariables>`; a variable's 1-based position here is its ModelStructure index.
@@ -82,12 +83,7 @@ impl ScalarVariable {
             self.string.as_ref().map(TypeElement::String),
             self.enumeration.as_ref().map(TypeElement::Enumeration),
         ];
-        let mut present = all.into_iter().flatten();
-        match (present.next(), present.next()) {
-            (Some(t), None) => Ok(t),
-            (None, _) => Err(TypeElementError::Missing),
-            (Some(_), Some(_)) => Err(TypeElementError::Several),
-        }
+        exactly_one(all, TypeElementError::Missing, TypeElementError::Several)
     }
 }
 

@@ -4,7 +4,6 @@
 use super::connectors::{Connections, Connectors};
 use super::experiment::DefaultExperiment;
 use super::ssv::ParameterSet;
-use crate::xml::{self, ReadError, WriteError};
 
 element! {
     /// The root of SystemStructure.ssd.
@@ -28,17 +27,11 @@ element! {
     }
 }
 
-impl SystemStructureDescription {
-    /// The document's text, with the XML declaration.
-    pub fn to_xml(&self) -> Result<String, WriteError> {
-        xml::write("ssd:SystemStructureDescription", self)
-    }
-
-    /// Reads a SystemStructure.ssd.
-    pub fn from_xml(text: &str) -> Result<Self, ReadError> {
-        xml::read(text)
-    }
-}
+document!(
+    SystemStructureDescription,
+    "ssd:SystemStructureDescription",
+    "a SystemStructure.ssd"
+);
 
 element! {
     /// `<ssd:System>`.

@@ -1,8 +1,8 @@
 //! `<ssv:ParameterSet>`: named parameter values, in a `.ssv` file or inline in a binding.
 
 use crate::attr::Attr;
+use crate::element::exactly_one;
 use crate::fmi2::VariableType;
-use crate::xml::{self, ReadError, WriteError};
 
 element! {
     /// The root of a `.ssv` file.
@@ -20,17 +20,7 @@ element! {
     }
 }
 
-impl ParameterSet {
-    /// The document's text, with the XML declaration.
-    pub fn to_xml(&self) -> Result<String, WriteError> {
-        xml::write("ssv:ParameterSet", self)
-    }
-
-    /// Reads a `.ssv` file.
-    pub fn from_xml(text: &str) -> Result<Self, ReadError> {
-        xml::read(text)
-    }
-}
+document!(ParameterSet, "ssv:ParameterSet", "a `.ssv` file");
 
 element! {
     /// `<ssv:Parameters>`.
@@ -164,12 +154,7 @@ impl Parameter {
             self.string.as_ref().map(ParameterValue::String),
             self.enumeration.as_ref().map(ParameterValue::Enumeration),
         ];
-        let mut present = all.into_iter().flatten();
-        match (present.next(), present.next()) {
-            (Some(v), None) => Ok(v),
-            (None, _) => Err(ValueElementError::Missing),
-            (Some(_), Some(_)) => Err(ValueElementError::Several),
-        }
+        exactly_one(all, ValueElementError::Missing, ValueElementError::Several)
     }
 }
 

@@ -104,6 +104,25 @@ impl Drop for FmuInstance {
     }
 }
 
+/// The get and set functions of numbers, which differ only in the C function and the type.
+macro_rules! numbers {
+    ($($method:ident($values:ty, $pointer:ident) => $call:literal;)*) => {$(
+        fn $method(&mut self, vrs: &[u32], values: $values) -> SlaveResult {
+            assert_eq!(vrs.len(), values.len());
+            // SAFETY: both slices hold vrs.len() elements; a get writes only that many.
+            let s = unsafe {
+                (self.fmu.functions.$method)(
+                    self.component.as_ptr(),
+                    vrs.as_ptr(),
+                    vrs.len(),
+                    values.$pointer(),
+                )
+            };
+            self.check($call, s)
+        }
+    )*};
+}
+
 /// The get/set functions panic if `vrs` and `values` differ in length: the C call would
 /// otherwise read or write out of bounds. The master always passes matching slices.
 impl Slave for FmuInstance {
@@ -134,83 +153,13 @@ impl Slave for FmuInstance {
         let s = unsafe { (self.fmu.functions.exit_initialization_mode)(self.component.as_ptr()) };
         self.check("fmi2ExitInitializationMode", s)
     }
-    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> SlaveResult {
-        assert_eq!(vrs.len(), values.len());
-        // SAFETY: both slices hold vrs.len() elements.
-        let s = unsafe {
-            (self.fmu.functions.set_real)(
-                self.component.as_ptr(),
-                vrs.as_ptr(),
-                vrs.len(),
-                values.as_ptr(),
-            )
-        };
-        self.check("fmi2SetReal", s)
-    }
-    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> SlaveResult {
-        assert_eq!(vrs.len(), values.len());
-        // SAFETY: both slices hold vrs.len() elements; the FMU writes only that many.
-        let s = unsafe {
-            (self.fmu.functions.get_real)(
-                self.component.as_ptr(),
-                vrs.as_ptr(),
-                vrs.len(),
-                values.as_mut_ptr(),
-            )
-        };
-        self.check("fmi2GetReal", s)
-    }
-    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> SlaveResult {
-        assert_eq!(vrs.len(), values.len());
-        // SAFETY: both slices hold vrs.len() elements.
-        let s = unsafe {
-            (self.fmu.functions.set_integer)(
-                self.component.as_ptr(),
-                vrs.as_ptr(),
-                vrs.len(),
-                values.as_ptr(),
-            )
-        };
-        self.check("fmi2SetInteger", s)
-    }
-    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> SlaveResult {
-        assert_eq!(vrs.len(), values.len());
-        // SAFETY: both slices hold vrs.len() elements; the FMU writes only that many.
-        let s = unsafe {
-            (self.fmu.functions.get_integer)(
-                self.component.as_ptr(),
-                vrs.as_ptr(),
-                vrs.len(),
-                values.as_mut_ptr(),
-            )
-        };
-        self.check("fmi2GetInteger", s)
-    }
-    fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> SlaveResult {
-        assert_eq!(vrs.len(), values.len());
-        // SAFETY: both slices hold vrs.len() elements.
-        let s = unsafe {
-            (self.fmu.functions.set_boolean)(
-                self.component.as_ptr(),
-                vrs.as_ptr(),
-                vrs.len(),
-                values.as_ptr(),
-            )
-        };
-        self.check("fmi2SetBoolean", s)
-    }
-    fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> SlaveResult {
-        assert_eq!(vrs.len(), values.len());
-        // SAFETY: both slices hold vrs.len() elements; the FMU writes only that many.
-        let s = unsafe {
-            (self.fmu.functions.get_boolean)(
-                self.component.as_ptr(),
-                vrs.as_ptr(),
-                vrs.len(),
-                values.as_mut_ptr(),
-            )
-        };
-        self.check("fmi2GetBoolean", s)
+    numbers! {
+        set_real(&[f64], as_ptr) => "fmi2SetReal";
+        get_real(&mut [f64], as_mut_ptr) => "fmi2GetReal";
+        set_integer(&[i32], as_ptr) => "fmi2SetInteger";
+        get_integer(&mut [i32], as_mut_ptr) => "fmi2GetInteger";
+        set_boolean(&[i32], as_ptr) => "fmi2SetBoolean";
+        get_boolean(&mut [i32], as_mut_ptr) => "fmi2GetBoolean";
     }
     fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> SlaveResult {
         assert_eq!(vrs.len(), values.len());

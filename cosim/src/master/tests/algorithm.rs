@@ -131,15 +131,7 @@ fn parameters_are_set_before_initialization() {
         .parameter("k", 1.0)
         .output("y", Some(&[]))
         .on_step(|t, h, v| v[1] = v[0] * (t + h));
-    let p = ParamSetting {
-        target: VarRef {
-            component: "g".into(),
-            variable: "k".into(),
-        },
-        value: "2.5".into(),
-        declared: None,
-        origin: "--param".into(),
-    };
+    let p = ParamSetting::untyped(VarRef::new("g", "k"), "2.5", "--param");
     let mut sim = Simulation::new(
         vec![comp("g", gain)],
         &[],

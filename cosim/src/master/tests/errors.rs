@@ -133,15 +133,8 @@ fn wiring_errors_name_the_element() {
         &[],
         &["already connected"],
     );
-    let param = |var: &str, value: &str| ParamSetting {
-        target: VarRef {
-            component: "int".into(),
-            variable: var.into(),
-        },
-        value: value.into(),
-        declared: None,
-        origin: "--param".into(),
-    };
+    let param =
+        |var: &str, value: &str| ParamSetting::untyped(VarRef::new("int", var), value, "--param");
     check(
         &[],
         &[param("gain", "1")],

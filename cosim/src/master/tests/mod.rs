@@ -16,10 +16,7 @@ use crate::observe::Observer;
 pub(super) fn conn(a: &str, b: &str) -> Connection {
     let split = |s: &str| {
         let (c, v) = s.split_once('.').unwrap();
-        VarRef {
-            component: c.into(),
-            variable: v.into(),
-        }
+        VarRef::new(c, v)
     };
     Connection {
         from: split(a),

@@ -73,12 +73,7 @@ fn any_variable_reads_after_initialization_and_strings_are_refused() {
         .start(1.0)
         .variable("label", VarType::String, Causality::Parameter)
         .on_output(|v| v[1] = 2.0 * v[0]);
-    let setting = ParamSetting {
-        target: VarRef::new("g", "k"),
-        value: "4".into(),
-        declared: None,
-        origin: "--param".into(),
-    };
+    let setting = ParamSetting::untyped(VarRef::new("g", "k"), "4", "--param");
     let mut sim = Simulation::new(
         vec![comp("g", slave)],
         &[],
