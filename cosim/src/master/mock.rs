@@ -151,6 +151,22 @@ impl MockSlave {
     }
 }
 
+/// Writes `values` at their value references (a mock's value reference is its index).
+fn store<T: Copy>(all: &mut [T], vrs: &[u32], values: &[T]) -> SlaveResult {
+    for (&vr, &v) in vrs.iter().zip(values) {
+        all[vr as usize] = v;
+    }
+    Ok(())
+}
+
+/// Reads `values` from their value references.
+fn load<T: Copy>(all: &[T], vrs: &[u32], values: &mut [T]) -> SlaveResult {
+    for (&vr, v) in vrs.iter().zip(values) {
+        *v = all[vr as usize];
+    }
+    Ok(())
+}
+
 impl Slave for MockSlave {
     fn description(&self) -> &SlaveDescription {
         &self.model
@@ -168,29 +184,17 @@ impl Slave for MockSlave {
         Ok(())
     }
     fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> SlaveResult {
-        for (&vr, &v) in vrs.iter().zip(values) {
-            self.reals[vr as usize] = v;
-        }
-        Ok(())
+        store(&mut self.reals, vrs, values)
     }
     fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> SlaveResult {
         (self.output)(&mut self.reals);
-        for (&vr, v) in vrs.iter().zip(values) {
-            *v = self.reals[vr as usize];
-        }
-        Ok(())
+        load(&self.reals, vrs, values)
     }
     fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> SlaveResult {
-        for (&vr, &v) in vrs.iter().zip(values) {
-            self.ints[vr as usize] = v;
-        }
-        Ok(())
+        store(&mut self.ints, vrs, values)
     }
     fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> SlaveResult {
-        for (&vr, v) in vrs.iter().zip(values) {
-            *v = self.ints[vr as usize];
-        }
-        Ok(())
+        load(&self.ints, vrs, values)
     }
     fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> SlaveResult {
         self.set_integer(vrs, values)
