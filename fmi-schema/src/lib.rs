@@ -26,9 +26,13 @@
 //! assert_eq!(ModelDescription::from_xml(&md.to_xml().unwrap()).unwrap(), md);
 //! ```
 
+#[macro_use]
+mod element;
+#[macro_use]
+pub mod xml;
+
 mod attr;
 pub mod fmi2;
 pub mod ssp;
-pub mod xml;
 
 pub use attr::{Attr, AttrError, AttrValue, Indices};

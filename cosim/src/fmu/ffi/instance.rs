@@ -1,12 +1,14 @@
 //! [`FmuInstance`]: one fmi2Component behind the safe [`Slave`] trait.
 
-use std::ffi::{c_char, c_int, c_void, CString};
+use std::ffi::{c_void, CString};
 use std::ptr::NonNull;
 use std::rc::Rc;
 
+use fmi_schema::fmi2::c::{FmiBoolean, FmiStatus, FmiString, FmuState, FMI_FALSE};
+use fmi_schema::fmi2::Status as FmiStatusCode;
+
 use super::callbacks::Callbacks;
 use super::library::{Fmu, StateFunctions};
-use super::FmuState;
 use crate::master::{Slave, SlaveDescription, SlaveError, SlaveResult, StateIndex, Status};
 
 /// One fmi2Component. Dropping it frees the states it saved, then calls fmi2FreeInstance
@@ -38,13 +40,13 @@ impl FmuInstance {
         &self.fmu
     }
 
-    fn check(&mut self, call: &'static str, status: c_int) -> SlaveResult {
-        let status = match status {
-            0 | 1 => return Ok(()),
-            2 => Status::Discard,
-            3 => Status::Error,
-            5 => Status::Pending,
-            _ => Status::Fatal,
+    fn check(&mut self, call: &'static str, status: FmiStatus) -> SlaveResult {
+        let status = match FmiStatusCode::from_code(status) {
+            Some(FmiStatusCode::Ok | FmiStatusCode::Warning) => return Ok(()),
+            Some(FmiStatusCode::Discard) => Status::Discard,
+            Some(FmiStatusCode::Error) => Status::Error,
+            Some(FmiStatusCode::Pending) => Status::Pending,
+            Some(FmiStatusCode::Fatal) | None => Status::Fatal,
         };
         self.fatal |= status == Status::Fatal;
         let message = self.callbacks.take_last_problem();
@@ -102,6 +104,25 @@ impl Drop for FmuInstance {
     }
 }
 
+/// The get and set functions of numbers, which differ only in the C function and the type.
+macro_rules! numbers {
+    ($($method:ident($values:ty, $pointer:ident) => $call:literal;)*) => {$(
+        fn $method(&mut self, vrs: &[u32], values: $values) -> SlaveResult {
+            assert_eq!(vrs.len(), values.len());
+            // SAFETY: both slices hold vrs.len() elements; a get writes only that many.
+            let s = unsafe {
+                (self.fmu.functions.$method)(
+                    self.component.as_ptr(),
+                    vrs.as_ptr(),
+                    vrs.len(),
+                    values.$pointer(),
+                )
+            };
+            self.check($call, s)
+        }
+    )*};
+}
+
 /// The get/set functions panic if `vrs` and `values` differ in length: the C call would
 /// otherwise read or write out of bounds. The master always passes matching slices.
 impl Slave for FmuInstance {
@@ -113,10 +134,10 @@ impl Slave for FmuInstance {
         let s = unsafe {
             (self.fmu.functions.setup_experiment)(
                 self.component.as_ptr(),
-                0,
+                FMI_FALSE,
                 0.0,
                 start_time,
-                c_int::from(stop_time.is_some()),
+                FmiBoolean::from(stop_time.is_some()),
                 stop_time.unwrap_or(0.0),
             )
         };
@@ -132,83 +153,13 @@ impl Slave for FmuInstance {
         let s = unsafe { (self.fmu.functions.exit_initialization_mode)(self.component.as_ptr()) };
         self.check("fmi2ExitInitializationMode", s)
     }
-    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> SlaveResult {
-        assert_eq!(vrs.len(), values.len());
-        // SAFETY: both slices hold vrs.len() elements.
-        let s = unsafe {
-            (self.fmu.functions.set_real)(
-                self.component.as_ptr(),
-                vrs.as_ptr(),
-                vrs.len(),
-                values.as_ptr(),
-            )
-        };
-        self.check("fmi2SetReal", s)
-    }
-    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> SlaveResult {
-        assert_eq!(vrs.len(), values.len());
-        // SAFETY: both slices hold vrs.len() elements; the FMU writes only that many.
-        let s = unsafe {
-            (self.fmu.functions.get_real)(
-                self.component.as_ptr(),
-                vrs.as_ptr(),
-                vrs.len(),
-                values.as_mut_ptr(),
-            )
-        };
-        self.check("fmi2GetReal", s)
-    }
-    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> SlaveResult {
-        assert_eq!(vrs.len(), values.len());
-        // SAFETY: both slices hold vrs.len() elements.
-        let s = unsafe {
-            (self.fmu.functions.set_integer)(
-                self.component.as_ptr(),
-                vrs.as_ptr(),
-                vrs.len(),
-                values.as_ptr(),
-            )
-        };
-        self.check("fmi2SetInteger", s)
-    }
-    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> SlaveResult {
-        assert_eq!(vrs.len(), values.len());
-        // SAFETY: both slices hold vrs.len() elements; the FMU writes only that many.
-        let s = unsafe {
-            (self.fmu.functions.get_integer)(
-                self.component.as_ptr(),
-                vrs.as_ptr(),
-                vrs.len(),
-                values.as_mut_ptr(),
-            )
-        };
-        self.check("fmi2GetInteger", s)
-    }
-    fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> SlaveResult {
-        assert_eq!(vrs.len(), values.len());
-        // SAFETY: both slices hold vrs.len() elements.
-        let s = unsafe {
-            (self.fmu.functions.set_boolean)(
-                self.component.as_ptr(),
-                vrs.as_ptr(),
-                vrs.len(),
-                values.as_ptr(),
-            )
-        };
-        self.check("fmi2SetBoolean", s)
-    }
-    fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> SlaveResult {
-        assert_eq!(vrs.len(), values.len());
-        // SAFETY: both slices hold vrs.len() elements; the FMU writes only that many.
-        let s = unsafe {
-            (self.fmu.functions.get_boolean)(
-                self.component.as_ptr(),
-                vrs.as_ptr(),
-                vrs.len(),
-                values.as_mut_ptr(),
-            )
-        };
-        self.check("fmi2GetBoolean", s)
+    numbers! {
+        set_real(&[f64], as_ptr) => "fmi2SetReal";
+        get_real(&mut [f64], as_mut_ptr) => "fmi2GetReal";
+        set_integer(&[i32], as_ptr) => "fmi2SetInteger";
+        get_integer(&mut [i32], as_mut_ptr) => "fmi2GetInteger";
+        set_boolean(&[i32], as_ptr) => "fmi2SetBoolean";
+        get_boolean(&mut [i32], as_mut_ptr) => "fmi2GetBoolean";
     }
     fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> SlaveResult {
         assert_eq!(vrs.len(), values.len());
@@ -217,7 +168,7 @@ impl Slave for FmuInstance {
             .iter()
             .map(|v| CString::new(v.replace('\0', "")).unwrap_or_default())
             .collect();
-        let ptrs: Vec<*const c_char> = owned.iter().map(|c| c.as_ptr()).collect();
+        let ptrs: Vec<FmiString> = owned.iter().map(|c| c.as_ptr()).collect();
         // SAFETY: ptrs holds vrs.len() NUL-terminated strings that outlive the call.
         let s = unsafe {
             (self.fmu.functions.set_string)(
@@ -231,7 +182,7 @@ impl Slave for FmuInstance {
     }
     fn do_step(&mut self, time: f64, step: f64) -> SlaveResult {
         // While a state is saved the master may go back to it: the FMU must keep what that needs.
-        let no_earlier_state = c_int::from(self.states.iter().all(Option::is_none));
+        let no_earlier_state = FmiBoolean::from(self.states.iter().all(Option::is_none));
         // SAFETY: live component; scalar arguments only.
         let s = unsafe {
             (self.fmu.functions.do_step)(self.component.as_ptr(), time, step, no_earlier_state)
