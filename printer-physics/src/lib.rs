@@ -10,6 +10,7 @@
 //! platform's energies, over num-dual's number types) where the plants differentiate it with
 //! dual numbers.
 
+pub mod actuator;
 pub mod cable;
 pub mod catenary;
 pub mod integrate;
