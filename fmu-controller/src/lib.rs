@@ -17,6 +17,7 @@
 //!   `fmu-controller-export` as `Controller.fmu`.
 
 pub mod anchors;
+pub mod estimate;
 pub mod feedforward;
 pub mod fine;
 pub mod hinf;
