@@ -36,6 +36,7 @@ pub mod equilibrium;
 pub mod integrate;
 pub mod linearize;
 pub mod model;
+pub mod motor;
 pub mod params;
 pub mod plant;
 pub mod setup;

@@ -15,6 +15,7 @@ use printer_physics::catenary;
 
 use crate::dynamics::{evaluate, Inputs, State, DEF, DRUM, N, VEL};
 use crate::integrate;
+use crate::motor::Motors;
 use crate::params::{Params, ParamsRefs, WindMode};
 use crate::plant::Plant;
 use crate::setup::{setup, SetupError};
@@ -42,6 +43,20 @@ struct Run {
     slack_seen: [bool; 4],
     /// Warning already given for the current slack event, per cable.
     warned: [bool; 4],
+    /// The drum motors' drives.
+    motors: Motors,
+    /// The torques they deliver now (N m).
+    delivered: [f64; 4],
+    /// A motor limit cut in during the last step.
+    motor_limited: bool,
+    /// Warning already given for the current event of a motor at its limit.
+    motor_warned: bool,
+}
+
+/// The sub-step length the motors' speed limiter is tuned for: that of a 5 ms step.
+fn h_sub(p: &Params) -> f64 {
+    let h = CoarseStage::INFO.default_step;
+    h / printer_physics::integrate::substeps(h, p.internal_step) as f64
 }
 
 impl CoarseStage {
@@ -110,7 +125,13 @@ impl Model for CoarseStage {
             params.wind_length_scale,
             start_time,
         );
+        let dt = h_sub(&params);
         self.run = Some(Run {
+            motors: Motors::new(&params, dt),
+            // The motors start holding the start equilibrium.
+            delivered: s.equilibrium.tau,
+            motor_limited: false,
+            motor_warned: false,
             params,
             plant: s.plant,
             state: s.start.into(),
@@ -148,6 +169,9 @@ impl Model for CoarseStage {
                 WindMode::External => u.wind_speed,
             },
             crane: ev.crane.tension,
+            clock: time,
+            motor_torque: run.delivered,
+            motor_limited: run.motor_limited,
             ..Outputs::default()
         };
         for i in 0..4 {
@@ -208,8 +232,9 @@ impl Model for CoarseStage {
                 WindMode::Model => wind::force(plant.drag, turbulence.speed(t), dir_mean),
                 WindMode::External => external,
             };
-            integrate::advance(
+            integrate::advance_driven(
                 plant,
+                (&run.motors, &mut run.delivered),
                 &State::from(run.state),
                 tau,
                 &mut wind,
@@ -219,6 +244,17 @@ impl Model for CoarseStage {
             )
         };
         let (y, seen) = (step.state, step.slack);
+        if step.motor_limited && !run.motor_warned {
+            cx.warning(format_args!(
+                "a drum motor reached its torque, slew-rate or speed limit between t = {time} s and {} s (motor_tau_max = {} N m, motor_tau_rate_max = {} N m/s, motor_omega_max = {} rad/s); output motor_limited is set while it lasts",
+                time + h,
+                run.params.motor_tau_max,
+                run.params.motor_tau_rate_max,
+                run.params.motor_omega_max
+            ));
+        }
+        run.motor_warned = step.motor_limited;
+        run.motor_limited = step.motor_limited;
         if y.iter().any(|s| !s.is_finite()) {
             return Err(ModelError::new(format_args!(
                 "the state became non-finite in the step from t = {time} s; the step is refused"

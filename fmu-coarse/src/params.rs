@@ -8,6 +8,7 @@
 use fmi_export::{Choice, Variables};
 use serde::{Deserialize, Serialize};
 
+use printer_physics::actuator::{DRUM_MOTOR, DRUM_MOTOR_SPEED};
 use printer_physics::nominal::{COARSE, PLATFORM};
 
 /// Where the wind force comes from (parameter `wind_mode`).
@@ -183,6 +184,18 @@ pub struct Params {
     /// Support-structure deflection on (8 more states).
     #[fmi(description = "support-structure deflection: each anchor a guided mass-spring-damper (6-5-3)")]
     pub deflection_enabled: bool,
+    /// Largest torque a drum motor delivers (N m); 1e30 for none.
+    #[fmi(unit = "N.m", description = "drum motor torque limit (the drive's short-time maximum; fmu-coarse/README.md names the class)")]
+    pub motor_tau_max: f64,
+    /// Largest rate of change of a motor's torque (N m/s); 1e30 for none.
+    #[fmi(unit = "N.m/s", description = "drum motor torque slew-rate limit")]
+    pub motor_tau_rate_max: f64,
+    /// Time constant of the torque's lag behind its command (s); 0 for none.
+    #[fmi(unit = "s", description = "drum motor current-loop lag: delivered torque follows the command as a first-order lag")]
+    pub motor_time_constant: f64,
+    /// Drum speed beyond which the drive's speed limiter takes torque away (rad/s); 1e30 for none.
+    #[fmi(unit = "rad/s", description = "drum motor speed limit")]
+    pub motor_omega_max: f64,
 }
 
 impl Default for Params {
@@ -236,6 +249,10 @@ impl Default for Params {
             psi_start: 0.0,
             internal_step: 5e-4,
             slack_tension: d.slack_tension,
+            motor_tau_max: DRUM_MOTOR.max,
+            motor_tau_rate_max: DRUM_MOTOR.rate_max,
+            motor_time_constant: DRUM_MOTOR.time_constant,
+            motor_omega_max: DRUM_MOTOR_SPEED,
         }
     }
 }
@@ -290,6 +307,9 @@ impl Params {
             ("k_b", self.k_b),
             ("internal_step", self.internal_step),
             ("slack_tension", self.slack_tension),
+            ("motor_tau_max", self.motor_tau_max),
+            ("motor_tau_rate_max", self.motor_tau_rate_max),
+            ("motor_omega_max", self.motor_omega_max),
         ];
         for (name, v) in positive {
             if !(v > 0.0 && v.is_finite()) {
@@ -305,6 +325,7 @@ impl Params {
             ("wind_mean", self.wind_mean),
             ("wind_std", self.wind_std),
             ("d_b", self.d_b),
+            ("motor_time_constant", self.motor_time_constant),
         ];
         for (name, v) in non_negative {
             if !(v >= 0.0 && v.is_finite()) {

@@ -114,6 +114,24 @@ pub struct Outputs {
     /// A cable went slack in the last step.
     #[fmi(description = "a cable was slack during the last step (it then carries no force)")]
     pub slack: bool,
+    /// The plant's clock (s).
+    #[fmi(
+        name = "time_A",
+        unit = "s",
+        description = "the time these outputs hold at: a time stamp for the instruments, whatever order a master steps the FMUs in"
+    )]
+    pub clock: f64,
+    /// Torques the drum motors deliver (N m).
+    #[fmi(
+        unit = "N.m",
+        description = "torque the drum motor delivers: its command after the drive's lag and limits"
+    )]
+    pub motor_torque: [f64; 4],
+    /// A motor limit cut in during the last step.
+    #[fmi(
+        description = "a drum motor's torque, slew-rate or speed limit cut in during the last step"
+    )]
+    pub motor_limited: bool,
 }
 
 /// The start equilibrium, computed at initialization.

@@ -160,7 +160,13 @@ impl Instrument {
         let stamp = self.instant(j);
         self.history.at(stamp, &mut self.shown.values);
         self.shown.stamp = stamp;
-        for ((v, e), s) in self.shown.values.iter_mut().zip(&self.errors).zip(&self.noise) {
+        for ((v, e), s) in self
+            .shown
+            .values
+            .iter_mut()
+            .zip(&self.errors)
+            .zip(&self.noise)
+        {
             *v += e.bias + e.noise * s.normal(j);
             if e.quantum > 0.0 {
                 *v = e.quantum * (*v / e.quantum).round();
@@ -260,7 +266,11 @@ mod tests {
             let mut inst = Instrument::new(timing(1000.0, latency), vec![exact()], 1, 0, 0.0, 64);
             let out = run(&mut inst, 60, |t| if t >= 0.1 - 1e-12 { 1.0 } else { 0.0 });
             let first = out.iter().find(|o| o.2 == 1.0).expect("the step arrives");
-            assert!((first.0 - (0.1 + latency)).abs() < 1e-12, "latency {latency}: at {}", first.0);
+            assert!(
+                (first.0 - (0.1 + latency)).abs() < 1e-12,
+                "latency {latency}: at {}",
+                first.0
+            );
             assert!((first.1 - 0.1).abs() < 1e-12, "stamped {}", first.1);
         }
     }
@@ -275,7 +285,10 @@ mod tests {
                 // `latency` and no earlier than `latency + 1 / rate` before now.
                 assert!((v - stamp).abs() < 1e-12);
                 let age = t - stamp;
-                assert!(age >= latency - 1e-12 && age < latency + 1.0 / rate, "{latency}: {age}");
+                assert!(
+                    age >= latency - 1e-12 && age < latency + 1.0 / rate,
+                    "{latency}: {age}"
+                );
             }
         }
     }
@@ -325,7 +338,11 @@ mod tests {
         assert!(levels.windows(2).all(|w| w[1] - w[0] <= 1 && w[1] >= w[0]));
         levels.dedup();
         let span = 0.1 * 2.0 / q;
-        assert_eq!(levels.len(), span.round() as usize + 1, "counts 0 to round(span)");
+        assert_eq!(
+            levels.len(),
+            span.round() as usize + 1,
+            "counts 0 to round(span)"
+        );
     }
 
     #[test]
@@ -343,7 +360,11 @@ mod tests {
         let mean = errors.iter().sum::<f64>() / n;
         let var = errors.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n;
         assert!((mean - 2e-5).abs() < 4.0 * 5e-5 / n.sqrt(), "mean {mean}");
-        assert!((var.sqrt() / 5e-5 - 1.0).abs() < 4.0 / (2.0 * n).sqrt(), "sigma {}", var.sqrt());
+        assert!(
+            (var.sqrt() / 5e-5 - 1.0).abs() < 4.0 / (2.0 * n).sqrt(),
+            "sigma {}",
+            var.sqrt()
+        );
         // Whiteness: the autocorrelation at lags 1..10 is within the 4-sigma band of
         // 1/sqrt(n) of a white sequence.
         for lag in 1..=10 {
@@ -396,7 +417,10 @@ mod tests {
             let (sa, va, _) = every.read(t);
             let (sa, va) = (sa, va[0]);
             let (sb, vb, _) = twice.read(t);
-            assert_eq!((sa.to_bits(), va.to_bits()), (sb.to_bits(), vb[0].to_bits()));
+            assert_eq!(
+                (sa.to_bits(), va.to_bits()),
+                (sb.to_bits(), vb[0].to_bits())
+            );
         }
     }
 

@@ -20,7 +20,8 @@ pub struct Stream {
 impl Stream {
     /// The stream `channel` under `seed`; different channels are independent.
     pub fn new(seed: i32, channel: u64) -> Self {
-        let key = mix(mix(seed as u32 as u64 ^ 0x9E37_79B9_7F4A_7C15) ^ channel.wrapping_mul(0xD1B5_4A32_D192_ED03));
+        let key = mix(mix(seed as u32 as u64 ^ 0x9E37_79B9_7F4A_7C15)
+            ^ channel.wrapping_mul(0xD1B5_4A32_D192_ED03));
         Stream { key }
     }
 
@@ -67,8 +68,14 @@ mod tests {
         // P(|x| > 2) = 0.0455, P(|x| > 3) = 0.0027 for a normal; Irwin-Hall would give fewer.
         let p2 = beyond2 as f64 / n;
         let p3 = beyond3 as f64 / n;
-        assert!((p2 - 0.0455).abs() < 4.0 * (0.0455 * 0.9545 / n).sqrt(), "p2 {p2}");
-        assert!((p3 - 0.0027).abs() < 4.0 * (0.0027 * 0.9973 / n).sqrt(), "p3 {p3}");
+        assert!(
+            (p2 - 0.0455).abs() < 4.0 * (0.0455 * 0.9545 / n).sqrt(),
+            "p2 {p2}"
+        );
+        assert!(
+            (p3 - 0.0027).abs() < 4.0 * (0.0027 * 0.9973 / n).sqrt(),
+            "p3 {p3}"
+        );
     }
 
     #[test]

@@ -22,6 +22,26 @@ pub struct Drive {
     pub time_constant: f64,
 }
 
+/// The drum motors as bought: a direct-drive torque motor on its servo drive, of the class
+/// `fmu-coarse/README.md` names with its figures; the plant's defaults and the controller's
+/// command limit.
+pub const DRUM_MOTOR: Drive = Drive {
+    max: 12_000.0,
+    rate_max: 2.4e6,
+    time_constant: 1e-3,
+};
+
+/// The drum motors' speed limit (rad/s): 150 rpm.
+pub const DRUM_MOTOR_SPEED: f64 = 150.0 * std::f64::consts::TAU / 60.0;
+
+/// The platform's legs as bought: a tubular linear motor on its servo drive, of the class
+/// `fmu-fine/README.md` names.
+pub const LEG_MOTOR: Drive = Drive {
+    max: 200.0,
+    rate_max: f64::INFINITY,
+    time_constant: 1e-3,
+};
+
 /// What an actuator did over one sub-step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Response {
@@ -61,7 +81,11 @@ impl Drive {
             let r = dt / self.time_constant;
             let decay = (-r).exp();
             // (1 - e^-r) / r, by its series near 0 where the quotient loses digits.
-            let lag_mean = if r < 1e-6 { 1.0 - 0.5 * r } else { -(-r).exp_m1() / r };
+            let lag_mean = if r < 1e-6 {
+                1.0 - 0.5 * r
+            } else {
+                -(-r).exp_m1() / r
+            };
             (
                 target + (y - target) * decay,
                 target + (y - target) * lag_mean,
@@ -95,7 +119,10 @@ mod tests {
     fn the_ideal_drive_delivers_the_command_bit_for_bit() {
         for u in [0.0, -1.5e4, 2000.123_456_789, f64::MIN_POSITIVE] {
             let r = Drive::IDEAL.advance(7.0, u, 5e-4);
-            assert_eq!((r.end.to_bits(), r.mean.to_bits(), r.limited), (u.to_bits(), u.to_bits(), false));
+            assert_eq!(
+                (r.end.to_bits(), r.mean.to_bits(), r.limited),
+                (u.to_bits(), u.to_bits(), false)
+            );
         }
     }
 

@@ -46,11 +46,26 @@ pub fn advance<const M: usize, E>(
     h: f64,
     max_step: f64,
 ) -> Result<SVector<f64, M>, E> {
+    advance_with(rate, &mut |_, _| {}, t, y, h, max_step)
+}
+
+/// [`advance`] with `substep(t, dt)` called before each sub-step: where a plant advances what
+/// it holds constant over a sub-step (an actuator's delivered torque), which `rate` then reads.
+pub fn advance_with<const M: usize, E>(
+    rate: &mut impl FnMut(f64, &SVector<f64, M>) -> Result<SVector<f64, M>, E>,
+    substep: &mut impl FnMut(f64, f64),
+    t: f64,
+    y: &SVector<f64, M>,
+    h: f64,
+    max_step: f64,
+) -> Result<SVector<f64, M>, E> {
     let n = substeps(h, max_step);
     let dt = h / n as f64;
     let mut y = *y;
     for j in 0..n {
-        y = rk4(rate, t + j as f64 * dt, &y, dt)?;
+        let tj = t + j as f64 * dt;
+        substep(tj, dt);
+        y = rk4(rate, tj, &y, dt)?;
     }
     Ok(y)
 }
@@ -100,5 +115,21 @@ mod tests {
         };
         let result = advance(&mut failing, 1.0, &SVector::<f64, 1>::new(1.0), 0.5, 0.25);
         assert_eq!((result, calls), (Err("singular"), 6));
+    }
+
+    #[test]
+    fn the_sub_step_hook_runs_before_each_sub_step_with_its_time_and_length() {
+        let mut seen = Vec::new();
+        let mut rate = |_t: f64, y: &SVector<f64, 1>| Ok::<_, Infallible>(*y);
+        let mut hook = |t: f64, dt: f64| seen.push((t, dt));
+        let Ok(_) = advance_with(
+            &mut rate,
+            &mut hook,
+            1.0,
+            &SVector::<f64, 1>::new(1.0),
+            0.5,
+            0.25,
+        );
+        assert_eq!(seen, [(1.0, 0.25), (1.25, 0.25)]);
     }
 }

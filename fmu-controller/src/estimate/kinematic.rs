@@ -157,7 +157,11 @@ mod tests {
         }
         let rms = (sq / (n - 1000) as f64).sqrt();
         assert!(rms < 0.8 * 50e-6, "estimate rms {rms}");
-        assert!((f.position_sd() - rms).abs() < 0.3 * rms, "sd {} rms {rms}", f.position_sd());
+        assert!(
+            (f.position_sd() - rms).abs() < 0.3 * rms,
+            "sd {} rms {rms}",
+            f.position_sd()
+        );
     }
 
     #[test]
