@@ -11,7 +11,7 @@ use printer_physics::platform::{base_points, nominal_plate_pose, relative_pose, 
 use printer_physics::platform_dynamics::{leg_rates, legs, Base};
 use serde::{Deserialize, Serialize};
 
-use crate::integrate::{advance, State};
+use crate::integrate::{advance_driven, State};
 use crate::params::{Params, ParamsRefs};
 use crate::stroke::stroke_exceeded;
 use crate::vars::{Inputs, InputsRefs, Outputs, OutputsRefs};
@@ -29,6 +29,10 @@ pub struct FineStage {
     previous_base: Option<([[f64; 3]; 6], f64)>,
     base_velocity: [[f64; 3]; 6],
     exceeded: bool,
+    /// Forces the legs' motors deliver now (N).
+    delivered: [f64; 6],
+    /// A leg's force limit cut in during the last step.
+    limited: bool,
 }
 
 fn to_arrays(p: &[Vector3<f64>; 6]) -> [[f64; 3]; 6] {
@@ -68,6 +72,8 @@ impl Model for FineStage {
             previous_base: None,
             base_velocity: [[0.0; 3]; 6],
             exceeded: false,
+            delivered: [0.0; 6],
+            limited: false,
         }
     }
 
@@ -87,10 +93,13 @@ impl Model for FineStage {
         self.previous_base = None;
         self.base_velocity = [[0.0; 3]; 6];
         self.exceeded = false;
+        // The legs start delivering what the master set: the forces that hold the plate.
+        self.delivered = v.read(&self.inputs)?.force;
+        self.limited = false;
         Ok(())
     }
 
-    fn outputs(&mut self, _time: f64, v: &mut Values, _cx: &mut Context) -> Result<(), ModelError> {
+    fn outputs(&mut self, time: f64, v: &mut Values, _cx: &mut Context) -> Result<(), ModelError> {
         let geometry = &self.params.geometry;
         let pose = base(&v.read(&self.inputs)?);
         let a = base_points(geometry, &pose);
@@ -109,6 +118,9 @@ impl Model for FineStage {
             leg_length: lengths,
             leg_velocity: rates.into(),
             stroke_exceeded: stroke_exceeded(&self.params, &lengths, &relative),
+            clock: time,
+            leg_force: self.delivered,
+            leg_limited: self.limited,
         };
         v.write(&self.outputs, &out);
         Ok(())
@@ -140,15 +152,26 @@ impl Model for FineStage {
             q: Vector6::from(self.q),
             qd: Vector6::from(self.qd),
         };
-        let next = advance(
+        let mut delivered = Vector6::from(self.delivered);
+        let (next, limited) = advance_driven(
             &self.params.plant(),
             &base,
+            (&self.params.leg_drive(), &mut delivered),
             &f,
             &state,
             h,
             self.params.max_substep,
         )
         .map_err(ModelError::new)?;
+        if limited && !self.limited {
+            cx.warning(format_args!(
+                "fine stage: a leg force reached leg_f_max = {} N between t = {time} s and {} s; output leg_limited is set while it lasts",
+                self.params.leg_f_max,
+                time + h
+            ));
+        }
+        self.limited = limited;
+        self.delivered = delivered.into();
         if !(next.q.iter().chain(next.qd.iter()).all(|x| x.is_finite())) {
             return Err(ModelError::new(
                 "fine stage: the plate state is no longer finite",

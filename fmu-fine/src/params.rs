@@ -6,6 +6,7 @@
 //! body (whose mass matrix would be singular).
 
 use fmi_export::Variables;
+use printer_physics::actuator::{Drive, LEG_MOTOR};
 use printer_physics::nominal::{FineDesign, Leg, Plate, FINE};
 use printer_physics::platform::Geometry;
 use printer_physics::platform_dynamics::Plant;
@@ -73,6 +74,18 @@ pub struct Params {
     /// Longest internal integration step, s.
     #[fmi(unit = "s", description = "longest internal RK4 step")]
     pub max_substep: f64,
+    /// Largest force a leg's motor delivers (N); 1e30 for none.
+    #[fmi(
+        unit = "N",
+        description = "leg force limit (the leg motor's peak force; fmu-fine/README.md names the class)"
+    )]
+    pub leg_f_max: f64,
+    /// Time constant of a leg force's lag behind its command (s); 0 for none.
+    #[fmi(
+        unit = "s",
+        description = "leg motor current-loop lag: delivered force follows the command as a first-order lag"
+    )]
+    pub leg_time_constant: f64,
 }
 
 impl Default for Params {
@@ -91,6 +104,8 @@ impl Default for Params {
             leg_length_min: 0.2,
             leg_length_max: 0.6,
             max_substep: DEFAULT_SUBSTEP,
+            leg_f_max: LEG_MOTOR.max,
+            leg_time_constant: LEG_MOTOR.time_constant,
         }
     }
 }
@@ -143,6 +158,15 @@ impl Params {
         }
     }
 
+    /// The legs' drives: lag and force limit, no slew-rate limit of their own.
+    pub fn leg_drive(&self) -> Drive {
+        Drive {
+            max: self.leg_f_max,
+            rate_max: f64::INFINITY,
+            time_constant: self.leg_time_constant,
+        }
+    }
+
     /// The inertial data the energies need.
     pub fn masses(&self) -> Masses {
         self.design().masses()
@@ -171,6 +195,7 @@ impl Params {
             ("l_2", self.l_2),
             ("leg_length_min", self.leg_length_min),
             ("max_substep", self.max_substep),
+            ("leg_f_max", self.leg_f_max),
         ];
         for (name, value) in positive {
             require(
@@ -179,7 +204,12 @@ impl Params {
                 "must be positive and finite",
             )?;
         }
-        let non_negative = [("h_B", geometry.h_b), ("f_p", self.f_p), ("g", self.g)];
+        let non_negative = [
+            ("h_B", geometry.h_b),
+            ("f_p", self.f_p),
+            ("g", self.g),
+            ("leg_time_constant", self.leg_time_constant),
+        ];
         for (name, value) in non_negative {
             require(
                 value.is_finite() && value >= 0.0,

@@ -135,4 +135,20 @@ pub struct Outputs {
         description = "a leg is outside [leg_length_min, leg_length_max] or the plate outside +-0.1 m / +-10 deg of its nominal pose"
     )]
     pub stroke_exceeded: bool,
+    /// The plant's clock (s).
+    #[fmi(
+        name = "time_B",
+        unit = "s",
+        description = "the time these outputs hold at: a time stamp for the instruments, whatever order a master steps the FMUs in"
+    )]
+    pub clock: f64,
+    /// Forces the legs' motors deliver (N).
+    #[fmi(
+        unit = "N",
+        description = "force leg {i}'s motor delivers: its command after the drive's lag and limit"
+    )]
+    pub leg_force: [f64; 6],
+    /// A leg's force limit cut in during the last step.
+    #[fmi(description = "a leg motor's force limit cut in during the last step")]
+    pub leg_limited: bool,
 }
