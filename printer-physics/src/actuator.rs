@@ -117,7 +117,7 @@ mod tests {
 
     #[test]
     fn the_ideal_drive_delivers_the_command_bit_for_bit() {
-        for u in [0.0, -1.5e4, 2000.123_456_789, f64::MIN_POSITIVE] {
+        for u in [0.0, -1.5e4, 2_000.123_456_789, f64::MIN_POSITIVE] {
             let r = Drive::IDEAL.advance(7.0, u, 5e-4);
             assert_eq!(
                 (r.end.to_bits(), r.mean.to_bits(), r.limited),

@@ -53,3 +53,100 @@ pub const PLATE_RATE: [Named; 6] = [
     ("dbeta_B", "rad/s", "rate of beta_B"),
     ("dzeta_B", "rad/s", "rate of zeta_B"),
 ];
+
+/// What the laser tracker on the unit reports of [`UNIT_POSE`] (Sensors outputs, controller
+/// inputs).
+pub const UNIT_POSE_MEAS: [Named; 6] = [
+    ("x_A_meas", "m", "x_A as the unit's tracker measures it"),
+    ("y_A_meas", "m", "y_A as the unit's tracker measures it"),
+    ("z_A_meas", "m", "z_A as the unit's tracker measures it"),
+    (
+        "phi_A_meas",
+        "rad",
+        "phi_A as the unit's 6-DoF probe measures it",
+    ),
+    (
+        "theta_A_meas",
+        "rad",
+        "theta_A as the unit's 6-DoF probe measures it",
+    ),
+    (
+        "psi_A_meas",
+        "rad",
+        "psi_A as the unit's 6-DoF probe measures it",
+    ),
+];
+
+/// What the laser tracker on the platform reports of [`PLATE_POSE`].
+pub const PLATE_POSE_MEAS: [Named; 6] = [
+    (
+        "x_B_meas",
+        "m",
+        "x_B (the nozzle) as the platform's tracker measures it",
+    ),
+    ("y_B_meas", "m", "y_B as the platform's tracker measures it"),
+    ("z_B_meas", "m", "z_B as the platform's tracker measures it"),
+    (
+        "alpha_B_meas",
+        "rad",
+        "alpha_B as the platform's 6-DoF probe measures it",
+    ),
+    (
+        "beta_B_meas",
+        "rad",
+        "beta_B as the platform's 6-DoF probe measures it",
+    ),
+    (
+        "zeta_B_meas",
+        "rad",
+        "zeta_B as the platform's 6-DoF probe measures it",
+    ),
+];
+
+/// What the drum encoders report of the drum angles `phi_m_1..4`.
+pub const DRUM_ANGLE_MEAS: [Named; 4] = [
+    (
+        "phi_m_1_meas",
+        "rad",
+        "drum 1 angle as its encoder counts it",
+    ),
+    (
+        "phi_m_2_meas",
+        "rad",
+        "drum 2 angle as its encoder counts it",
+    ),
+    (
+        "phi_m_3_meas",
+        "rad",
+        "drum 3 angle as its encoder counts it",
+    ),
+    (
+        "phi_m_4_meas",
+        "rad",
+        "drum 4 angle as its encoder counts it",
+    ),
+];
+
+/// What the load cells report of the cable tensions `tension_1..4`.
+pub const TENSION_MEAS: [Named; 4] = [
+    (
+        "tension_1_meas",
+        "N",
+        "cable 1 tension as its drum's load cell measures it",
+    ),
+    (
+        "tension_2_meas",
+        "N",
+        "cable 2 tension as its drum's load cell measures it",
+    ),
+    (
+        "tension_3_meas",
+        "N",
+        "cable 3 tension as its drum's load cell measures it",
+    ),
+    (
+        "tension_4_meas",
+        "N",
+        "cable 4 tension as its drum's load cell measures it",
+    ),
+];
