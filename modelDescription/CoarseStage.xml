@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="CoarseStage" guid="{b1b37c0f-6265-e09c-805b-2f0c60d8f449}" description="Coarse stage of the dual-stage 3D concrete printer: printing unit on a crane and four sagging cables wound on torque-driven drums, with wind, misalignment and support deflection (thesis 3-3, 4-4)" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="CoarseStage" guid="{8c018c30-93d9-e55d-923e-ec5c623f35ac}" description="Coarse stage of the dual-stage 3D concrete printer: printing unit on a crane and four sagging cables wound on torque-driven drums, with wind, misalignment and support deflection (thesis 3-3, 4-4)" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="CoarseStage" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -13,6 +13,9 @@
     </Unit>
     <Unit name="N.m.s/rad">
       <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+    <Unit name="N.m/s">
+      <BaseUnit kg="1" m="2" s="-3"/>
     </Unit>
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
@@ -200,188 +203,218 @@
     <ScalarVariable name="slack" valueReference="46" description="a cable was slack during the last step (it then carries no force)" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="tau_eq_1" valueReference="47" description="drum torque of the start equilibrium (holds the unit at rest)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="time_A" valueReference="47" description="the time these outputs hold at: a time stamp for the instruments, whatever order a master steps the FMUs in" causality="output" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor_torque_1" valueReference="48" description="torque the drum motor delivers: its command after the drive's lag and limits" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_eq_2" valueReference="48" description="drum torque of the start equilibrium (holds the unit at rest)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="motor_torque_2" valueReference="49" description="torque the drum motor delivers: its command after the drive's lag and limits" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_eq_3" valueReference="49" description="drum torque of the start equilibrium (holds the unit at rest)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="motor_torque_3" valueReference="50" description="torque the drum motor delivers: its command after the drive's lag and limits" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_eq_4" valueReference="50" description="drum torque of the start equilibrium (holds the unit at rest)" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="motor_torque_4" valueReference="51" description="torque the drum motor delivers: its command after the drive's lag and limits" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tension_eq_1" valueReference="51" description="cable tension of the start equilibrium" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="motor_limited" valueReference="52" description="a drum motor's torque, slew-rate or speed limit cut in during the last step" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_eq_1" valueReference="53" description="drum torque of the start equilibrium (holds the unit at rest)" causality="calculatedParameter" variability="fixed">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_eq_2" valueReference="54" description="drum torque of the start equilibrium (holds the unit at rest)" causality="calculatedParameter" variability="fixed">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_eq_3" valueReference="55" description="drum torque of the start equilibrium (holds the unit at rest)" causality="calculatedParameter" variability="fixed">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_eq_4" valueReference="56" description="drum torque of the start equilibrium (holds the unit at rest)" causality="calculatedParameter" variability="fixed">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tension_eq_1" valueReference="57" description="cable tension of the start equilibrium" causality="calculatedParameter" variability="fixed">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tension_eq_2" valueReference="52" description="cable tension of the start equilibrium" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="tension_eq_2" valueReference="58" description="cable tension of the start equilibrium" causality="calculatedParameter" variability="fixed">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tension_eq_3" valueReference="53" description="cable tension of the start equilibrium" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="tension_eq_3" valueReference="59" description="cable tension of the start equilibrium" causality="calculatedParameter" variability="fixed">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="tension_eq_4" valueReference="54" description="cable tension of the start equilibrium" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="tension_eq_4" valueReference="60" description="cable tension of the start equilibrium" causality="calculatedParameter" variability="fixed">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="m_A" valueReference="55" description="mass of the printing unit (Table 4-3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_A" valueReference="61" description="mass of the printing unit (Table 4-3)" causality="parameter" variability="fixed">
       <Real unit="kg" start="250.0"/>
     </ScalarVariable>
-    <ScalarVariable name="r_A" valueReference="56" description="radius of the cylindrical unit" causality="parameter" variability="fixed">
+    <ScalarVariable name="r_A" valueReference="62" description="radius of the cylindrical unit" causality="parameter" variability="fixed">
       <Real unit="m" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="h_A" valueReference="57" description="height of the unit; inertias m(3r^2+h^2)/12, m r^2/2" causality="parameter" variability="fixed">
+    <ScalarVariable name="h_A" valueReference="63" description="height of the unit; inertias m(3r^2+h^2)/12, m r^2/2" causality="parameter" variability="fixed">
       <Real unit="m" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="rho_c" valueReference="58" description="cable density (Table 4-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="rho_c" valueReference="64" description="cable density (Table 4-1)" causality="parameter" variability="fixed">
       <Real unit="kg/m3" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="r_c" valueReference="59" description="cable radius" causality="parameter" variability="fixed">
+    <ScalarVariable name="r_c" valueReference="65" description="cable radius" causality="parameter" variability="fixed">
       <Real unit="m" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="E_c" valueReference="60" description="cable Young's modulus (already halved, Table 4-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="E_c" valueReference="66" description="cable Young's modulus (already halved, Table 4-1)" causality="parameter" variability="fixed">
       <Real unit="Pa" start="60000000000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="r_m" valueReference="61" description="drum radius (0.1 m: SPEC erratum of Table 4-2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="r_m" valueReference="67" description="drum radius (0.1 m: SPEC erratum of Table 4-2)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="I_m" valueReference="62" description="drum inertia" causality="parameter" variability="fixed">
+    <ScalarVariable name="I_m" valueReference="68" description="drum inertia" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="f_m" valueReference="63" description="drum friction" causality="parameter" variability="fixed">
+    <ScalarVariable name="f_m" valueReference="69" description="drum friction" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="c_split" valueReference="64" description="split-point offset c from the centre of mass towards the cable's anchor" causality="parameter" variability="fixed">
+    <ScalarVariable name="c_split" valueReference="70" description="split-point offset c from the centre of mass towards the cable's anchor" causality="parameter" variability="fixed">
       <Real unit="m" start="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="d_split" valueReference="65" description="height offset d of the split parts' attachments (rigid split parts: no effect on the dynamics)" causality="parameter" variability="fixed">
+    <ScalarVariable name="d_split" valueReference="71" description="height offset d of the split parts' attachments (rigid split parts: no effect on the dynamics)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.45"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_x_1" valueReference="66" description="nominal anchor (drum) x position, numbered clockwise from bottom-left" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_x_1" valueReference="72" description="nominal anchor (drum) x position, numbered clockwise from bottom-left" causality="parameter" variability="fixed">
       <Real unit="m" start="-6.823"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_x_2" valueReference="67" description="nominal anchor (drum) x position, numbered clockwise from bottom-left" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_x_2" valueReference="73" description="nominal anchor (drum) x position, numbered clockwise from bottom-left" causality="parameter" variability="fixed">
       <Real unit="m" start="-6.823"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_x_3" valueReference="68" description="nominal anchor (drum) x position, numbered clockwise from bottom-left" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_x_3" valueReference="74" description="nominal anchor (drum) x position, numbered clockwise from bottom-left" causality="parameter" variability="fixed">
       <Real unit="m" start="6.823"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_x_4" valueReference="69" description="nominal anchor (drum) x position, numbered clockwise from bottom-left" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_x_4" valueReference="75" description="nominal anchor (drum) x position, numbered clockwise from bottom-left" causality="parameter" variability="fixed">
       <Real unit="m" start="6.823"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_y_1" valueReference="70" description="nominal anchor y position" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_y_1" valueReference="76" description="nominal anchor y position" causality="parameter" variability="fixed">
       <Real unit="m" start="-4.549"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_y_2" valueReference="71" description="nominal anchor y position" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_y_2" valueReference="77" description="nominal anchor y position" causality="parameter" variability="fixed">
       <Real unit="m" start="4.549"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_y_3" valueReference="72" description="nominal anchor y position" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_y_3" valueReference="78" description="nominal anchor y position" causality="parameter" variability="fixed">
       <Real unit="m" start="4.549"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_y_4" valueReference="73" description="nominal anchor y position" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_y_4" valueReference="79" description="nominal anchor y position" causality="parameter" variability="fixed">
       <Real unit="m" start="-4.549"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_dx_1" valueReference="74" description="anchor misalignment in x, known to the plant only" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_dx_1" valueReference="80" description="anchor misalignment in x, known to the plant only" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_dx_2" valueReference="75" description="anchor misalignment in x, known to the plant only" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_dx_2" valueReference="81" description="anchor misalignment in x, known to the plant only" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_dx_3" valueReference="76" description="anchor misalignment in x, known to the plant only" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_dx_3" valueReference="82" description="anchor misalignment in x, known to the plant only" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_dx_4" valueReference="77" description="anchor misalignment in x, known to the plant only" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_dx_4" valueReference="83" description="anchor misalignment in x, known to the plant only" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_dy_1" valueReference="78" description="anchor misalignment in y" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_dy_1" valueReference="84" description="anchor misalignment in y" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_dy_2" valueReference="79" description="anchor misalignment in y" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_dy_2" valueReference="85" description="anchor misalignment in y" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_dy_3" valueReference="80" description="anchor misalignment in y" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_dy_3" valueReference="86" description="anchor misalignment in y" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_dy_4" valueReference="81" description="anchor misalignment in y" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_dy_4" valueReference="87" description="anchor misalignment in y" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="l_0" valueReference="82" description="reference cable length of l = l_0 - r_m phi_m" causality="parameter" variability="fixed">
+    <ScalarVariable name="l_0" valueReference="88" description="reference cable length of l = l_0 - r_m phi_m" causality="parameter" variability="fixed">
       <Real unit="m" start="7.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_pre" valueReference="83" description="pre-tension: least drum torque of the start equilibrium (4-4-3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_pre" valueReference="89" description="pre-tension: least drum torque of the start equilibrium (4-4-3)" causality="parameter" variability="fixed">
       <Real unit="N.m" start="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="crane_stiffness" valueReference="84" description="crane cable stiffness (a 5 m Dyneema cable)" causality="parameter" variability="fixed">
+    <ScalarVariable name="crane_stiffness" valueReference="90" description="crane cable stiffness (a 5 m Dyneema cable)" causality="parameter" variability="fixed">
       <Real unit="N/m" start="3769911.1843077517"/>
     </ScalarVariable>
-    <ScalarVariable name="crane_length" valueReference="85" description="crane cable length from its tip to the top of the unit" causality="parameter" variability="fixed">
+    <ScalarVariable name="crane_length" valueReference="91" description="crane cable length from its tip to the top of the unit" causality="parameter" variability="fixed">
       <Real unit="m" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="structural_damping" valueReference="86" description="fraction of critical damping on the crane's axial mode and the unit's rotations (0: the thesis)" causality="parameter" variability="fixed">
+    <ScalarVariable name="structural_damping" valueReference="92" description="fraction of critical damping on the crane's axial mode and the unit's rotations (0: the thesis)" causality="parameter" variability="fixed">
       <Real unit="1" start="0.01"/>
     </ScalarVariable>
-    <ScalarVariable name="g" valueReference="87" description="gravity" causality="parameter" variability="fixed">
+    <ScalarVariable name="g" valueReference="93" description="gravity" causality="parameter" variability="fixed">
       <Real unit="m/s2" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="rho_air" valueReference="88" description="air density" causality="parameter" variability="fixed">
+    <ScalarVariable name="rho_air" valueReference="94" description="air density" causality="parameter" variability="fixed">
       <Real unit="kg/m3" start="1.225"/>
     </ScalarVariable>
-    <ScalarVariable name="C_w" valueReference="89" description="drag coefficient of the unit (4-12)" causality="parameter" variability="fixed">
+    <ScalarVariable name="C_w" valueReference="95" description="drag coefficient of the unit (4-12)" causality="parameter" variability="fixed">
       <Real unit="1" start="1.2"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_mean" valueReference="90" description="mean wind speed of the turbulence model" causality="parameter" variability="fixed">
+    <ScalarVariable name="wind_mean" valueReference="96" description="mean wind speed of the turbulence model" causality="parameter" variability="fixed">
       <Real unit="m/s" start="9.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_std" valueReference="91" description="standard deviation of the turbulence model's wind speed" causality="parameter" variability="fixed">
+    <ScalarVariable name="wind_std" valueReference="97" description="standard deviation of the turbulence model's wind speed" causality="parameter" variability="fixed">
       <Real unit="m/s" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_length_scale" valueReference="92" description="turbulence length scale (time constant = length / mean speed)" causality="parameter" variability="fixed">
+    <ScalarVariable name="wind_length_scale" valueReference="98" description="turbulence length scale (time constant = length / mean speed)" causality="parameter" variability="fixed">
       <Real unit="m" start="18.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_direction_mean" valueReference="93" description="direction of the model's wind, from +Y (4-10), (4-11)" causality="parameter" variability="fixed">
+    <ScalarVariable name="wind_direction_mean" valueReference="99" description="direction of the model's wind, from +Y (4-10), (4-11)" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.7853981633974483"/>
     </ScalarVariable>
-    <ScalarVariable name="m_b" valueReference="94" description="support-structure mass per anchor (6-5-3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_b" valueReference="100" description="support-structure mass per anchor (6-5-3)" causality="parameter" variability="fixed">
       <Real unit="kg" start="2500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="d_b" valueReference="95" description="support-structure damping" causality="parameter" variability="fixed">
+    <ScalarVariable name="d_b" valueReference="101" description="support-structure damping" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="15000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="k_b" valueReference="96" description="support-structure stiffness (6-2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="k_b" valueReference="102" description="support-structure stiffness (6-2)" causality="parameter" variability="fixed">
       <Real unit="N/m" start="580000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_A_start" valueReference="97" description="start position x of the centre of mass (a pre-tension equilibrium)" causality="parameter" variability="fixed">
+    <ScalarVariable name="x_A_start" valueReference="103" description="start position x of the centre of mass (a pre-tension equilibrium)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="y_A_start" valueReference="98" description="start position y" causality="parameter" variability="fixed">
+    <ScalarVariable name="y_A_start" valueReference="104" description="start position y" causality="parameter" variability="fixed">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="z_A_start" valueReference="99" description="height of the centre of mass and of the anchors" causality="parameter" variability="fixed">
+    <ScalarVariable name="z_A_start" valueReference="105" description="height of the centre of mass and of the anchors" causality="parameter" variability="fixed">
       <Real unit="m" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_A_start" valueReference="100" description="start angle phi added to the equilibrium" causality="parameter" variability="fixed">
+    <ScalarVariable name="phi_A_start" valueReference="106" description="start angle phi added to the equilibrium" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_A_start" valueReference="101" description="start angle theta added to the equilibrium" causality="parameter" variability="fixed">
+    <ScalarVariable name="theta_A_start" valueReference="107" description="start angle theta added to the equilibrium" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_A_start" valueReference="102" description="start angle psi added to the equilibrium" causality="parameter" variability="fixed">
+    <ScalarVariable name="psi_A_start" valueReference="108" description="start angle psi added to the equilibrium" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="internal_step" valueReference="103" description="longest internal RK4 step" causality="parameter" variability="fixed">
+    <ScalarVariable name="internal_step" valueReference="109" description="longest internal RK4 step" causality="parameter" variability="fixed">
       <Real unit="s" start="0.0005"/>
     </ScalarVariable>
-    <ScalarVariable name="slack_tension" valueReference="104" description="horizontal tension below which a cable counts as slack and carries nothing" causality="parameter" variability="fixed">
+    <ScalarVariable name="slack_tension" valueReference="110" description="horizontal tension below which a cable counts as slack and carries nothing" causality="parameter" variability="fixed">
       <Real unit="N" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_mode" valueReference="105" description="wind source: off, model (seeded turbulence) or external (inputs wind_speed, wind_direction)" causality="parameter" variability="fixed">
+    <ScalarVariable name="wind_mode" valueReference="111" description="wind source: off, model (seeded turbulence) or external (inputs wind_speed, wind_direction)" causality="parameter" variability="fixed">
       <String start="off"/>
     </ScalarVariable>
-    <ScalarVariable name="wind_seed" valueReference="106" description="seed of the turbulence model: same seed, same wind on every platform" causality="parameter" variability="fixed">
+    <ScalarVariable name="wind_seed" valueReference="112" description="seed of the turbulence model: same seed, same wind on every platform" causality="parameter" variability="fixed">
       <Integer start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="deflection_enabled" valueReference="107" description="support-structure deflection: each anchor a guided mass-spring-damper (6-5-3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="deflection_enabled" valueReference="113" description="support-structure deflection: each anchor a guided mass-spring-damper (6-5-3)" causality="parameter" variability="fixed">
       <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor_tau_max" valueReference="114" description="drum motor torque limit (the drive's short-time maximum; fmu-coarse/README.md names the class)" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="12000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor_tau_rate_max" valueReference="115" description="drum motor torque slew-rate limit" causality="parameter" variability="fixed">
+      <Real unit="N.m/s" start="2400000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor_time_constant" valueReference="116" description="drum motor current-loop lag: delivered torque follows the command as a first-order lag" causality="parameter" variability="fixed">
+      <Real unit="s" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="motor_omega_max" valueReference="117" description="drum motor speed limit" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="15.707963267948966"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -427,6 +460,12 @@
       <Unknown index="45" dependencies="5"/>
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="7"/>
@@ -478,6 +517,12 @@
       <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

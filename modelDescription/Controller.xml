@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{d988e735-2c09-8534-c1e3-d9d905f8ac73}" description="Controller of the dual-stage 3D concrete printer: reference tracks, pre-tension, H-infinity, feed-forward and PI for the cable-driven coarse stage, task-space PI for the Stewart-Gough fine stage" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{f08a974c-06ec-2f38-7ec1-24aeccfacbf9}" description="Controller of the dual-stage 3D concrete printer: reference tracks, pre-tension, H-infinity, feed-forward and PI for the cable-driven coarse stage, task-space PI for the Stewart-Gough fine stage, an estimator of the plant from its instruments" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -50,391 +50,383 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.005"/>
   <ModelVariables>
-    <ScalarVariable name="x_A" valueReference="0" description="printing unit centre of mass x (global frame)" causality="input" variability="continuous">
+    <ScalarVariable name="x_A_meas" valueReference="0" description="x_A as the unit's tracker measures it" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="y_A" valueReference="1" description="printing unit centre of mass y" causality="input" variability="continuous">
+    <ScalarVariable name="y_A_meas" valueReference="1" description="y_A as the unit's tracker measures it" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="z_A" valueReference="2" description="printing unit centre of mass z" causality="input" variability="continuous">
+    <ScalarVariable name="z_A_meas" valueReference="2" description="z_A as the unit's tracker measures it" causality="input" variability="continuous">
       <Real unit="m" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_A" valueReference="3" description="printing unit angle phi, Q_A = Qz(psi) Qx(phi) Qy(theta) (3-5)" causality="input" variability="continuous">
+    <ScalarVariable name="phi_A_meas" valueReference="3" description="phi_A as the unit's 6-DoF probe measures it" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_A" valueReference="4" description="printing unit angle theta" causality="input" variability="continuous">
+    <ScalarVariable name="theta_A_meas" valueReference="4" description="theta_A as the unit's 6-DoF probe measures it" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="psi_A" valueReference="5" description="printing unit angle psi" causality="input" variability="continuous">
+    <ScalarVariable name="psi_A_meas" valueReference="5" description="psi_A as the unit's 6-DoF probe measures it" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_m_1" valueReference="6" description="drum 1 angle, l_1 = l_0 - r_m phi_m_1 (feed-forward 5-76)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
+    <ScalarVariable name="tracker_A_stamp" valueReference="6" description="time the unit tracker's sample was taken (the latency is compensated from it)" causality="input" variability="continuous">
+      <Real unit="s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="phi_m_2" valueReference="7" description="drum 2 angle, l_2 = l_0 - r_m phi_m_2 (feed-forward 5-76)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="phi_m_3" valueReference="8" description="drum 3 angle, l_3 = l_0 - r_m phi_m_3 (feed-forward 5-76)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="phi_m_4" valueReference="9" description="drum 4 angle, l_4 = l_0 - r_m phi_m_4 (feed-forward 5-76)" causality="input" variability="continuous">
-      <Real unit="rad" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="omega_m_1" valueReference="10" description="drum 1 rate (predicts the drum angle for the feed-forward)" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="omega_m_2" valueReference="11" description="drum 2 rate (predicts the drum angle for the feed-forward)" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="omega_m_3" valueReference="12" description="drum 3 rate (predicts the drum angle for the feed-forward)" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="omega_m_4" valueReference="13" description="drum 4 rate (predicts the drum angle for the feed-forward)" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="tension_1" valueReference="14" description="cable 1 tension at the drum, a load cell (identifies anchor 1; 0 if unconnected)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="tension_2" valueReference="15" description="cable 2 tension at the drum, a load cell (identifies anchor 2; 0 if unconnected)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="tension_3" valueReference="16" description="cable 3 tension at the drum, a load cell (identifies anchor 3; 0 if unconnected)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="tension_4" valueReference="17" description="cable 4 tension at the drum, a load cell (identifies anchor 4; 0 if unconnected)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="F_wind_x" valueReference="18" description="measured wind force x on the unit (feed-forward; 0 if unconnected)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="F_wind_y" valueReference="19" description="measured wind force y on the unit (feed-forward; 0 if unconnected)" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="x_B" valueReference="20" description="plate B centre x (global frame): the nozzle" causality="input" variability="continuous">
+    <ScalarVariable name="x_B_meas" valueReference="7" description="x_B (the nozzle) as the platform's tracker measures it" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="y_B" valueReference="21" description="plate B centre y" causality="input" variability="continuous">
+    <ScalarVariable name="y_B_meas" valueReference="8" description="y_B as the platform's tracker measures it" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="z_B" valueReference="22" description="plate B centre z" causality="input" variability="continuous">
+    <ScalarVariable name="z_B_meas" valueReference="9" description="z_B as the platform's tracker measures it" causality="input" variability="continuous">
       <Real unit="m" start="0.56"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_B" valueReference="23" description="plate B angle about X_B, Q_B = Qz(zeta) Qy(beta) Qx(alpha) (3-41)" causality="input" variability="continuous">
+    <ScalarVariable name="alpha_B_meas" valueReference="10" description="alpha_B as the platform's 6-DoF probe measures it" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="beta_B" valueReference="24" description="plate B angle about Y_B" causality="input" variability="continuous">
+    <ScalarVariable name="beta_B_meas" valueReference="11" description="beta_B as the platform's 6-DoF probe measures it" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="zeta_B" valueReference="25" description="plate B angle about Z_B" causality="input" variability="continuous">
+    <ScalarVariable name="zeta_B_meas" valueReference="12" description="zeta_B as the platform's 6-DoF probe measures it" causality="input" variability="continuous">
       <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vx_B" valueReference="26" description="plate B velocity x" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="tracker_B_stamp" valueReference="13" description="time the platform tracker's sample was taken" causality="input" variability="continuous">
+      <Real unit="s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vy_B" valueReference="27" description="plate B velocity y" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="phi_m_1_meas" valueReference="14" description="drum 1 angle as its encoder counts it" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vz_B" valueReference="28" description="plate B velocity z" causality="input" variability="continuous">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="phi_m_2_meas" valueReference="15" description="drum 2 angle as its encoder counts it" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dalpha_B" valueReference="29" description="rate of alpha_B" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="phi_m_3_meas" valueReference="16" description="drum 3 angle as its encoder counts it" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dbeta_B" valueReference="30" description="rate of beta_B" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="phi_m_4_meas" valueReference="17" description="drum 4 angle as its encoder counts it" causality="input" variability="continuous">
+      <Real unit="rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="dzeta_B" valueReference="31" description="rate of zeta_B" causality="input" variability="continuous">
-      <Real unit="rad/s" start="0.0"/>
+    <ScalarVariable name="encoder_stamp" valueReference="18" description="time the encoders' sample was taken" causality="input" variability="continuous">
+      <Real unit="s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_1" valueReference="32" description="drum 1 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
+    <ScalarVariable name="tension_1_meas" valueReference="19" description="cable 1 tension as its drum's load cell measures it" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tension_2_meas" valueReference="20" description="cable 2 tension as its drum's load cell measures it" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tension_3_meas" valueReference="21" description="cable 3 tension as its drum's load cell measures it" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tension_4_meas" valueReference="22" description="cable 4 tension as its drum's load cell measures it" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="loadcell_stamp" valueReference="23" description="time the load cells' sample was taken" causality="input" variability="continuous">
+      <Real unit="s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame_time" valueReference="24" description="time the instruments showed these readings: the controller samples the frame of each step's start" causality="input" variability="continuous">
+      <Real unit="s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_1" valueReference="25" description="drum 1 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_2" valueReference="33" description="drum 2 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
+    <ScalarVariable name="tau_2" valueReference="26" description="drum 2 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_3" valueReference="34" description="drum 3 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
+    <ScalarVariable name="tau_3" valueReference="27" description="drum 3 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_4" valueReference="35" description="drum 4 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
+    <ScalarVariable name="tau_4" valueReference="28" description="drum 4 torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="f_1" valueReference="36" description="leg 1 force command (7-2), positive extends it" causality="output" variability="continuous">
+    <ScalarVariable name="f_1" valueReference="29" description="leg 1 force command (7-2), positive extends it" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="f_2" valueReference="37" description="leg 2 force command (7-2), positive extends it" causality="output" variability="continuous">
+    <ScalarVariable name="f_2" valueReference="30" description="leg 2 force command (7-2), positive extends it" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="f_3" valueReference="38" description="leg 3 force command (7-2), positive extends it" causality="output" variability="continuous">
+    <ScalarVariable name="f_3" valueReference="31" description="leg 3 force command (7-2), positive extends it" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="f_4" valueReference="39" description="leg 4 force command (7-2), positive extends it" causality="output" variability="continuous">
+    <ScalarVariable name="f_4" valueReference="32" description="leg 4 force command (7-2), positive extends it" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="f_5" valueReference="40" description="leg 5 force command (7-2), positive extends it" causality="output" variability="continuous">
+    <ScalarVariable name="f_5" valueReference="33" description="leg 5 force command (7-2), positive extends it" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="f_6" valueReference="41" description="leg 6 force command (7-2), positive extends it" causality="output" variability="continuous">
+    <ScalarVariable name="f_6" valueReference="34" description="leg 6 force command (7-2), positive extends it" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="x_ref" valueReference="42" description="reference track x (4-6)" causality="output" variability="continuous">
+    <ScalarVariable name="x_ref" valueReference="35" description="reference track x (4-6)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_ref" valueReference="43" description="reference track y (4-6)" causality="output" variability="continuous">
+    <ScalarVariable name="y_ref" valueReference="36" description="reference track y (4-6)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="e_A" valueReference="44" description="coarse error norm |(x_A - x_ref, y_A - y_ref)|" causality="output" variability="continuous">
+    <ScalarVariable name="e_A" valueReference="37" description="coarse error norm |(x_A - x_ref, y_A - y_ref)| as the controller estimates it" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="e_B" valueReference="45" description="nozzle error norm |(x_B - x_ref, y_B - y_ref)|" causality="output" variability="continuous">
+    <ScalarVariable name="e_B" valueReference="38" description="nozzle error norm |(x_B - x_ref, y_B - y_ref)| as the controller estimates it" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_pre_1" valueReference="46" description="drum 1 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_pre_1" valueReference="39" description="drum 1 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_pre_2" valueReference="47" description="drum 2 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_pre_2" valueReference="40" description="drum 2 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_pre_3" valueReference="48" description="drum 3 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_pre_3" valueReference="41" description="drum 3 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_pre_4" valueReference="49" description="drum 4 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_pre_4" valueReference="42" description="drum 4 torque: the pre-tension (4-3)-(4-9) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_ff_1" valueReference="50" description="drum 1 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_ff_1" valueReference="43" description="drum 1 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_ff_2" valueReference="51" description="drum 2 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_ff_2" valueReference="44" description="drum 2 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_ff_3" valueReference="52" description="drum 3 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_ff_3" valueReference="45" description="drum 3 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_ff_4" valueReference="53" description="drum 4 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_ff_4" valueReference="46" description="drum 4 torque: the feed-forward (5-76) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_pi_1" valueReference="54" description="drum 1 torque: the PI (5-1) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_pi_1" valueReference="47" description="drum 1 torque: the PI (5-1) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_pi_2" valueReference="55" description="drum 2 torque: the PI (5-1) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_pi_2" valueReference="48" description="drum 2 torque: the PI (5-1) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_pi_3" valueReference="56" description="drum 3 torque: the PI (5-1) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_pi_3" valueReference="49" description="drum 3 torque: the PI (5-1) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_pi_4" valueReference="57" description="drum 4 torque: the PI (5-1) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_pi_4" valueReference="50" description="drum 4 torque: the PI (5-1) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_hinf_1" valueReference="58" description="drum 1 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_hinf_1" valueReference="51" description="drum 1 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_hinf_2" valueReference="59" description="drum 2 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_hinf_2" valueReference="52" description="drum 2 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_hinf_3" valueReference="60" description="drum 3 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_hinf_3" valueReference="53" description="drum 3 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_hinf_4" valueReference="61" description="drum 4 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
+    <ScalarVariable name="tau_hinf_4" valueReference="54" description="drum 4 torque: the H-infinity (5-4) term" causality="output" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_dx_hat_1" valueReference="62" description="identified offset x of anchor 1 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
+    <ScalarVariable name="anchor_dx_hat_1" valueReference="55" description="identified offset x of anchor 1 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_dy_hat_1" valueReference="63" description="identified offset y of anchor 1 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
+    <ScalarVariable name="anchor_dy_hat_1" valueReference="56" description="identified offset y of anchor 1 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_dx_hat_2" valueReference="64" description="identified offset x of anchor 2 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
+    <ScalarVariable name="anchor_dx_hat_2" valueReference="57" description="identified offset x of anchor 2 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_dy_hat_2" valueReference="65" description="identified offset y of anchor 2 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
+    <ScalarVariable name="anchor_dy_hat_2" valueReference="58" description="identified offset y of anchor 2 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_dx_hat_3" valueReference="66" description="identified offset x of anchor 3 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
+    <ScalarVariable name="anchor_dx_hat_3" valueReference="59" description="identified offset x of anchor 3 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_dy_hat_3" valueReference="67" description="identified offset y of anchor 3 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
+    <ScalarVariable name="anchor_dy_hat_3" valueReference="60" description="identified offset y of anchor 3 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_dx_hat_4" valueReference="68" description="identified offset x of anchor 4 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
+    <ScalarVariable name="anchor_dx_hat_4" valueReference="61" description="identified offset x of anchor 4 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_dy_hat_4" valueReference="69" description="identified offset y of anchor 4 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
+    <ScalarVariable name="anchor_dy_hat_4" valueReference="62" description="identified offset y of anchor 4 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="trajectory" valueReference="70" description="reference track (4-6): spiral, circle, square or full_story" causality="parameter" variability="fixed">
+    <ScalarVariable name="trajectory" valueReference="63" description="reference track (4-6): spiral, circle, square or full_story" causality="parameter" variability="fixed">
       <String start="spiral"/>
     </ScalarVariable>
-    <ScalarVariable name="speed" valueReference="71" description="printing speed along the track" causality="parameter" variability="fixed">
+    <ScalarVariable name="speed" valueReference="64" description="printing speed along the track" causality="parameter" variability="fixed">
       <Real unit="m/s" min="0.05" max="0.5" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="hinf_design" valueReference="72" description="H-infinity controller (with enable_hinf): nominal (resources/hinf.json, thesis 5-4-9), robust (resources/hinf_robust.json, 5-4-10), or a .json controller file of your own (absolute, or relative to the resources folder; format in fmu-controller/src/hinf)" causality="parameter" variability="fixed">
+    <ScalarVariable name="hinf_design" valueReference="65" description="H-infinity controller (with enable_hinf): nominal (resources/hinf.json, thesis 5-4-9), robust (resources/hinf_robust.json, 5-4-10), or a .json controller file of your own (absolute, or relative to the resources folder; format in fmu-controller/src/hinf)" causality="parameter" variability="fixed">
       <String start="nominal"/>
     </ScalarVariable>
-    <ScalarVariable name="enable_hinf" valueReference="73" description="H-infinity term (the controller hinf_design names)" causality="parameter" variability="fixed">
+    <ScalarVariable name="enable_hinf" valueReference="66" description="H-infinity term (the controller hinf_design names)" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="enable_ff" valueReference="74" description="feed-forward term (5-76)" causality="parameter" variability="fixed">
+    <ScalarVariable name="enable_ff" valueReference="67" description="feed-forward term (5-76)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="enable_pi" valueReference="75" description="coarse PI term (5-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="enable_pi" valueReference="68" description="coarse PI term (5-1)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="enable_fine" valueReference="76" description="fine-stage PI (7-2); off: zero leg forces" causality="parameter" variability="fixed">
+    <ScalarVariable name="enable_fine" valueReference="69" description="fine-stage PI (7-2); off: zero leg forces" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="enable_fine_ff" valueReference="77" description="fine-stage feed-forward of the plate's weight and acceleration (with enable_fine)" causality="parameter" variability="fixed">
+    <ScalarVariable name="enable_fine_ff" valueReference="70" description="fine-stage feed-forward of the plate's weight and acceleration (with enable_fine)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_A" valueReference="78" description="coarse K_P (6-1) [N m per m of error]" causality="parameter" variability="fixed">
+    <ScalarVariable name="kp_A" valueReference="71" description="coarse K_P (6-1) [N m per m of error]" causality="parameter" variability="fixed">
       <Real unit="N" start="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_A" valueReference="79" description="coarse K_I (6-1) [N m per m s of error]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_A" valueReference="72" description="coarse K_I (6-1) [N m per m s of error]" causality="parameter" variability="fixed">
       <Real unit="1" start="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="integral_max_A" valueReference="80" description="anti-windup bound of |K_I int e| per axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="integral_max_A" valueReference="73" description="anti-windup bound of |K_I int e| per axis" causality="parameter" variability="fixed">
       <Real unit="N.m" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_pre_min" valueReference="81" description="least drum torque of the pre-tension (20 kN of tension)" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_pre_min" valueReference="74" description="least drum torque of the pre-tension (20 kN of tension)" causality="parameter" variability="fixed">
       <Real unit="N.m" start="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_min" valueReference="82" description="lower limit of every torque command (no pushing cables)" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_min" valueReference="75" description="lower limit of every torque command (no pushing cables)" causality="parameter" variability="fixed">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_max" valueReference="83" description="upper limit of every torque command" causality="parameter" variability="fixed">
-      <Real unit="N.m" start="20000.0"/>
+    <ScalarVariable name="tau_max" valueReference="76" description="upper limit of every torque command" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="12000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ff_lookahead" valueReference="84" description="feed-forward stiffness term at the drum angles predicted this far ahead (0: literal 5-76)" causality="parameter" variability="fixed">
+    <ScalarVariable name="ff_lookahead" valueReference="77" description="feed-forward stiffness term at the drum angles predicted this far ahead (0: literal 5-76)" causality="parameter" variability="fixed">
       <Real unit="s" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="ff_stiffness_gain" valueReference="85" description="gain of the feed-forward's stiffness term (5-76), 0..1 (0: reference drum angles)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.0" max="1.0" start="0.25"/>
+    <ScalarVariable name="ff_stiffness_gain" valueReference="78" description="gain of the feed-forward's stiffness term (5-76), 0..1 (0: reference drum angles)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" max="1.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_B_x" valueReference="86" description="fine K_P for x (8-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kp_B_x" valueReference="79" description="fine K_P for x (8-1)" causality="parameter" variability="fixed">
       <Real unit="N/m" start="3500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_B_y" valueReference="87" description="fine K_P for y (8-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kp_B_y" valueReference="80" description="fine K_P for y (8-1)" causality="parameter" variability="fixed">
       <Real unit="N/m" start="3500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_B_z" valueReference="88" description="fine K_P for z (8-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kp_B_z" valueReference="81" description="fine K_P for z (8-1)" causality="parameter" variability="fixed">
       <Real unit="N/m" start="2500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_B_alpha" valueReference="89" description="fine K_P for alpha (8-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kp_B_alpha" valueReference="82" description="fine K_P for alpha (8-1)" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" start="2500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_B_beta" valueReference="90" description="fine K_P for beta (8-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kp_B_beta" valueReference="83" description="fine K_P for beta (8-1)" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" start="2500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_B_zeta" valueReference="91" description="fine K_P for zeta (8-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kp_B_zeta" valueReference="84" description="fine K_P for zeta (8-1)" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" start="1500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_B_x" valueReference="92" description="fine K_I for x (8-1) [N per m s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_B_x" valueReference="85" description="fine K_I for x (8-1) [N per m s]" causality="parameter" variability="fixed">
       <Real unit="1" start="2500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_B_y" valueReference="93" description="fine K_I for y (8-1) [N per m s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_B_y" valueReference="86" description="fine K_I for y (8-1) [N per m s]" causality="parameter" variability="fixed">
       <Real unit="1" start="2500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_B_z" valueReference="94" description="fine K_I for z (8-1) [N per m s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_B_z" valueReference="87" description="fine K_I for z (8-1) [N per m s]" causality="parameter" variability="fixed">
       <Real unit="1" start="1500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_B_alpha" valueReference="95" description="fine K_I for alpha (8-1) [N m per rad s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_B_alpha" valueReference="88" description="fine K_I for alpha (8-1) [N m per rad s]" causality="parameter" variability="fixed">
       <Real unit="1" start="1500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_B_beta" valueReference="96" description="fine K_I for beta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_B_beta" valueReference="89" description="fine K_I for beta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
       <Real unit="1" start="1500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_B_zeta" valueReference="97" description="fine K_I for zeta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_B_zeta" valueReference="90" description="fine K_I for zeta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
       <Real unit="1" start="1500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_B_x" valueReference="98" description="fine K_D for x (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="200.0"/>
+    <ScalarVariable name="kd_B_x" valueReference="91" description="fine K_D for x (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_B_y" valueReference="99" description="fine K_D for y (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="200.0"/>
+    <ScalarVariable name="kd_B_y" valueReference="92" description="fine K_D for y (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_B_z" valueReference="100" description="fine K_D for z (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="200.0"/>
+    <ScalarVariable name="kd_B_z" valueReference="93" description="fine K_D for z (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_B_alpha" valueReference="101" description="fine K_D for alpha (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="1000.0"/>
+    <ScalarVariable name="kd_B_alpha" valueReference="94" description="fine K_D for alpha (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="300.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_B_beta" valueReference="102" description="fine K_D for beta (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="1000.0"/>
+    <ScalarVariable name="kd_B_beta" valueReference="95" description="fine K_D for beta (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="300.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_B_zeta" valueReference="103" description="fine K_D for zeta (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="600.0"/>
+    <ScalarVariable name="kd_B_zeta" valueReference="96" description="fine K_D for zeta (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" start="150.0"/>
     </ScalarVariable>
-    <ScalarVariable name="m_ff_B" valueReference="104" description="mass of the fine feed-forward: the plate and the legs' moving parts" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_ff_B" valueReference="97" description="mass of the fine feed-forward: the plate and the legs' moving parts" causality="parameter" variability="fixed">
       <Real unit="kg" start="5.8"/>
     </ScalarVariable>
-    <ScalarVariable name="integral_max_B" valueReference="105" description="anti-windup bound of |K_I int e| per plate coordinate [N or N m]" causality="parameter" variability="fixed">
+    <ScalarVariable name="integral_max_B" valueReference="98" description="anti-windup bound of |K_I int e| per plate coordinate [N or N m]" causality="parameter" variability="fixed">
       <Real unit="1" start="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="z_B_ref" valueReference="106" description="nozzle height the fine stage holds (plate B centre)" causality="parameter" variability="fixed">
+    <ScalarVariable name="z_B_ref" valueReference="99" description="nozzle height the fine stage holds (plate B centre)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.56"/>
     </ScalarVariable>
-    <ScalarVariable name="fine_pi_sampled" valueReference="107" description="fine PI (7-2) integrates the error its last leg forces were computed from: no one-step lag under a Gauss-Seidel master (the orchestrator's default), which sets the plants' outputs at t + h before the controller's do_step(t); false: the error of do_step's inputs, as before (right under a Jacobi master such as libcosim's)" causality="parameter" variability="fixed">
-      <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="f_p_ff_B" valueReference="108" description="leg damping whose pull by the base's motion the fine feed-forward cancels (0: none; 50, the plant's f_p: all of it)" causality="parameter" variability="fixed">
+    <ScalarVariable name="f_p_ff_B" valueReference="100" description="leg damping whose pull by the base's motion the fine feed-forward cancels (0: none; 50, the plant's f_p: all of it)" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fine_ff_dynamics" valueReference="109" description="fine feed-forward (with enable_fine_ff) from the fine plant's inverse dynamics (3-65) along the reference (false: m_ff_B (a_ref, g) of the plate's weight and acceleration)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fine_ff_dynamics" valueReference="101" description="fine feed-forward (with enable_fine_ff) from the fine plant's inverse dynamics (3-65) along the reference (false: m_ff_B (a_ref, g) of the plate's weight and acceleration)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="identify_anchors" valueReference="110" description="identify the anchor positions online from the drums (their torques and angles) and the measured pose, and run pre-tension, feed-forward and PI on the identified geometry (false: the nominal anchors, as the thesis's controller)" causality="parameter" variability="fixed">
+    <ScalarVariable name="identify_anchors" valueReference="102" description="identify the anchor positions online from the drums (their torques and angles) and the measured pose, and run pre-tension, feed-forward and PI on the identified geometry (false: the nominal anchors, as the thesis's controller)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_prior_sd" valueReference="111" description="standard deviation per axis of the anchors' misalignment the identification starts from (the set-up's tolerance)" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_prior_sd" valueReference="103" description="standard deviation per axis of the anchors' misalignment the identification starts from (the set-up's tolerance)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="ff_yaw_filter" valueReference="112" description="feed-forward stiffness term spans the cables at the unit's measured yaw low-pass filtered with this time constant (0: at a level unit, as 5-76)" causality="parameter" variability="fixed">
+    <ScalarVariable name="ff_yaw_filter" valueReference="104" description="feed-forward stiffness term spans the cables at the unit's measured yaw low-pass filtered with this time constant (0: at a level unit, as 5-76)" causality="parameter" variability="fixed">
       <Real unit="s" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track_duration" valueReference="113" description="duration of the reference track at the set speed" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="estimator_bandwidth_A" valueReference="105" description="bandwidth of the filters that estimate the unit's pose and rates from its tracker" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="30.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="estimator_bandwidth_B" valueReference="106" description="bandwidth of the filters that estimate the plate's pose and rates from its tracker" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="200.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="estimator_bandwidth_drum" valueReference="107" description="bandwidth of the filters that estimate the drum angles and rates from the encoders" causality="parameter" variability="fixed">
+      <Real unit="rad/s" start="120.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="track_duration" valueReference="108" description="duration of the reference track at the set speed" causality="calculatedParameter" variability="fixed">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 19 20"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 19 20"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 19 20"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 19 20"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="41" dependencies="1 2 3 4 5 6 21 22 23 24 25 26 27 28 29 30 31 32"/>
-      <Unknown index="42" dependencies="1 2 3 4 5 6 21 22 23 24 25 26 27 28 29 30 31 32"/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
       <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies="1 2"/>
-      <Unknown index="46" dependencies="21 22"/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
       <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies="7 8 9 10 11 12 13 14 19 20"/>
-      <Unknown index="52" dependencies="7 8 9 10 11 12 13 14 19 20"/>
-      <Unknown index="53" dependencies="7 8 9 10 11 12 13 14 19 20"/>
-      <Unknown index="54" dependencies="7 8 9 10 11 12 13 14 19 20"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6"/>
-      <Unknown index="59" dependencies="1 2"/>
-      <Unknown index="60" dependencies="1 2"/>
-      <Unknown index="61" dependencies="1 2"/>
-      <Unknown index="62" dependencies="1 2"/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies=""/>
-      <Unknown index="66" dependencies=""/>
-      <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
-      <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
       <Unknown index="33"/>
       <Unknown index="34"/>
       <Unknown index="35"/>
@@ -466,14 +458,7 @@
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="66"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="114"/>
+      <Unknown index="109"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="FineStage" guid="{0f041d71-68d3-cc4a-5ca3-0f3ce64eeb8b}" description="Fine stage of the dual-stage 3D concrete printer: a six-legged Stewart-Gough platform under the printing unit, force-controlled legs, plate B carries the nozzle" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="FineStage" guid="{ea8b37e9-8a99-59ee-21d6-99f8375220c5}" description="Fine stage of the dual-stage 3D concrete printer: a six-legged Stewart-Gough platform under the printing unit, force-controlled legs, plate B carries the nozzle" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="FineStage" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="N">
@@ -152,65 +152,95 @@
     <ScalarVariable name="stroke_exceeded" valueReference="36" description="a leg is outside [leg_length_min, leg_length_max] or the plate outside +-0.1 m / +-10 deg of its nominal pose" causality="output" variability="discrete">
       <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="r_A" valueReference="37" description="base-plate radius (the printing unit's)" causality="parameter" variability="fixed">
+    <ScalarVariable name="time_B" valueReference="37" description="the time these outputs hold at: a time stamp for the instruments, whatever order a master steps the FMUs in" causality="output" variability="continuous">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg_force_1" valueReference="38" description="force leg 1's motor delivers: its command after the drive's lag and limit" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg_force_2" valueReference="39" description="force leg 2's motor delivers: its command after the drive's lag and limit" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg_force_3" valueReference="40" description="force leg 3's motor delivers: its command after the drive's lag and limit" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg_force_4" valueReference="41" description="force leg 4's motor delivers: its command after the drive's lag and limit" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg_force_5" valueReference="42" description="force leg 5's motor delivers: its command after the drive's lag and limit" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg_force_6" valueReference="43" description="force leg 6's motor delivers: its command after the drive's lag and limit" causality="output" variability="continuous">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg_limited" valueReference="44" description="a leg motor's force limit cut in during the last step" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="r_A" valueReference="45" description="base-plate radius (the printing unit's)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.4"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_A" valueReference="38" description="angle between the two base points of a leg pair" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_A" valueReference="46" description="angle between the two base points of a leg pair" causality="parameter" variability="fixed">
       <Real unit="rad" start="1.0471975511965979"/>
     </ScalarVariable>
-    <ScalarVariable name="h_A" valueReference="39" description="printing-unit height; the base plate is h_A/2 under its centre of mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="h_A" valueReference="47" description="printing-unit height; the base plate is h_A/2 under its centre of mass" causality="parameter" variability="fixed">
       <Real unit="m" start="1.5"/>
     </ScalarVariable>
-    <ScalarVariable name="r_B" valueReference="40" description="moving-plate radius, smaller than r_A" causality="parameter" variability="fixed">
+    <ScalarVariable name="r_B" valueReference="48" description="moving-plate radius, smaller than r_A" causality="parameter" variability="fixed">
       <Real unit="m" start="0.12"/>
     </ScalarVariable>
-    <ScalarVariable name="sigma_B" valueReference="41" description="angle between the two plate points of a leg pair" causality="parameter" variability="fixed">
+    <ScalarVariable name="sigma_B" valueReference="49" description="angle between the two plate points of a leg pair" causality="parameter" variability="fixed">
       <Real unit="rad" start="0.3141592653589793"/>
     </ScalarVariable>
-    <ScalarVariable name="h_B" valueReference="42" description="plate thickness; the legs attach to its upper face" causality="parameter" variability="fixed">
+    <ScalarVariable name="h_B" valueReference="50" description="plate thickness; the legs attach to its upper face" causality="parameter" variability="fixed">
       <Real unit="m" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="h_AB" valueReference="43" description="vertical gap between base and plate attachment points at the nominal pose (7-3)" causality="parameter" variability="fixed">
+    <ScalarVariable name="h_AB" valueReference="51" description="vertical gap between base and plate attachment points at the nominal pose (7-3)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.18"/>
     </ScalarVariable>
-    <ScalarVariable name="m_B" valueReference="44" description="plate mass" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_B" valueReference="52" description="plate mass" causality="parameter" variability="fixed">
       <Real unit="kg" start="4.0"/>
     </ScalarVariable>
-    <ScalarVariable name="I_Bx" valueReference="45" description="plate inertia about X_B" causality="parameter" variability="fixed">
+    <ScalarVariable name="I_Bx" valueReference="53" description="plate inertia about X_B" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="I_By" valueReference="46" description="plate inertia about Y_B" causality="parameter" variability="fixed">
+    <ScalarVariable name="I_By" valueReference="54" description="plate inertia about Y_B" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="I_Bz" valueReference="47" description="plate inertia about Z_B" causality="parameter" variability="fixed">
+    <ScalarVariable name="I_Bz" valueReference="55" description="plate inertia about Z_B" causality="parameter" variability="fixed">
       <Real unit="kg.m2" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="m_1" valueReference="48" description="mass of a leg's fixed part, at l_1/2 from the base point" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_1" valueReference="56" description="mass of a leg's fixed part, at l_1/2 from the base point" causality="parameter" variability="fixed">
       <Real unit="kg" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="m_2" valueReference="49" description="mass of a leg's moving part, at l_2/2 from the plate point" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_2" valueReference="57" description="mass of a leg's moving part, at l_2/2 from the plate point" causality="parameter" variability="fixed">
       <Real unit="kg" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="l_1" valueReference="50" description="length of a leg's fixed part" causality="parameter" variability="fixed">
+    <ScalarVariable name="l_1" valueReference="58" description="length of a leg's fixed part" causality="parameter" variability="fixed">
       <Real unit="m" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="l_2" valueReference="51" description="length of a leg's moving part" causality="parameter" variability="fixed">
+    <ScalarVariable name="l_2" valueReference="59" description="length of a leg's moving part" causality="parameter" variability="fixed">
       <Real unit="m" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="f_p" valueReference="52" description="leg damping on the leg's extension rate" causality="parameter" variability="fixed">
+    <ScalarVariable name="f_p" valueReference="60" description="leg damping on the leg's extension rate" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="g" valueReference="53" description="gravity" causality="parameter" variability="fixed">
+    <ScalarVariable name="g" valueReference="61" description="gravity" causality="parameter" variability="fixed">
       <Real unit="m/s2" start="9.81"/>
     </ScalarVariable>
-    <ScalarVariable name="leg_length_min" valueReference="54" description="shortest allowed leg" causality="parameter" variability="fixed">
+    <ScalarVariable name="leg_length_min" valueReference="62" description="shortest allowed leg" causality="parameter" variability="fixed">
       <Real unit="m" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="leg_length_max" valueReference="55" description="longest allowed leg" causality="parameter" variability="fixed">
+    <ScalarVariable name="leg_length_max" valueReference="63" description="longest allowed leg" causality="parameter" variability="fixed">
       <Real unit="m" start="0.6"/>
     </ScalarVariable>
-    <ScalarVariable name="max_substep" valueReference="56" description="longest internal RK4 step" causality="parameter" variability="fixed">
+    <ScalarVariable name="max_substep" valueReference="64" description="longest internal RK4 step" causality="parameter" variability="fixed">
       <Real unit="s" start="0.0025"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg_f_max" valueReference="65" description="leg force limit (the leg motor's peak force; fmu-fine/README.md names the class)" causality="parameter" variability="fixed">
+      <Real unit="N" start="200.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="leg_time_constant" valueReference="66" description="leg motor current-loop lag: delivered force follows the command as a first-order lag" causality="parameter" variability="fixed">
+      <Real unit="s" start="0.001"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -240,6 +270,14 @@
       <Unknown index="35" dependencies=""/>
       <Unknown index="36" dependencies=""/>
       <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="13"/>
@@ -267,6 +305,14 @@
       <Unknown index="35"/>
       <Unknown index="36"/>
       <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -8,10 +8,12 @@
 //! tau_ff = (L-hat^T R^-1)^+ (M_p q1ref'' + K(q1ref, q2) - f) + M_m q2ref'' + C q2ref'
 //! ```
 //!
+//! with f = 0: no instrument measures the wind (the README's finding: its term is worth a
+//! hundredth of the nozzle error budget), and the feedback rejects it.
+//!
 //! - (L-hat^T R^-1)^+ = r_m L-hat (L-hat^T L-hat)^-1 is the pseudo-inverse of the 2x4 map
 //!   (the system is under-actuated, 5-5); its null space is the pre-tension's
 //!   ([`crate::pretension`]), so the two terms do not interfere.
-//! - f is the measured wind force (inputs `F_wind_x`, `F_wind_y`; 0 when not connected).
 //! - q2ref' and q2ref'' are the drum motions that keep every cable's length equal to its span
 //!   while the unit follows the reference level: r_m phi_i' = -d span_i / dt.
 //! - The stiffness term. The thesis leaves K undefined beyond "the non-linear stiffness term,
@@ -71,7 +73,7 @@ use crate::trajectory::Sample;
 /// Default of `ff_lookahead` \[s\]: one communication step (see the module doc).
 pub const FF_LOOKAHEAD: f64 = 0.005;
 /// Default of `ff_stiffness_gain` (see the module doc).
-pub const FF_STIFFNESS_GAIN: f64 = 0.25;
+pub const FF_STIFFNESS_GAIN: f64 = 0.1;
 /// Default of `ff_yaw_filter` \[s\] (see the module doc).
 pub const FF_YAW_FILTER: f64 = 1.0;
 
@@ -130,15 +132,13 @@ pub fn cable_force(
     l * h
 }
 
-/// tau_ff of (5-76) [N m] for the reference `sample`, measured wind force `wind` \[N\], and the
-/// stiffness term K evaluated at the reference `ahead` with drum angles `phi` \[rad\] (the
+/// tau_ff of (5-76) [N m] for the reference `sample`, and the stiffness term K evaluated at the reference `ahead` with drum angles `phi` \[rad\] (the
 /// caller predicts both to the same instant inside the hold interval, see the module doc),
 /// with the unit turned by `rotation` (its slow yaw, see the module doc).
 pub fn feed_forward(
     nominal: &Nominal,
     (sample, ahead): (&Sample, &Sample),
     (phi, gain): (&[f64; 4], f64),
-    wind: &Vector2<f64>,
     rotation: &Matrix3<f64>,
 ) -> Result<Vector4<f64>, FeedForwardError> {
     let p = nominal.reference_pose(sample.pos.x, sample.pos.y);
@@ -148,7 +148,7 @@ pub fn feed_forward(
         y: sample.pos.y,
     };
     let gram_inv = (l * l.transpose()).try_inverse().ok_or(singular)?;
-    let needed = sample.acc * nominal.m_a - wind;
+    let needed = sample.acc * nominal.m_a;
     let stiffness = needed - cable_force(nominal, ahead, phi, rotation);
     let tension = l.transpose() * (gram_inv * (needed + stiffness * gain));
     let (rate, accel) = drum_reference(nominal, sample);
@@ -188,33 +188,24 @@ mod tests {
         let s = at(1.5, -2.0, Vector2::zeros(), Vector2::zeros());
         let phi = holding_angles(&n, 1.5, -2.0, Vector2::zeros());
         assert!(cable_force(&n, &s, &phi, &Matrix3::identity()).norm() < 1e-6);
-        let tau = feed_forward(
-            &n,
-            (&s, &s),
-            (&phi, 1.0),
-            &Vector2::zeros(),
-            &Matrix3::identity(),
-        )
-        .unwrap();
+        let tau = feed_forward(&n, (&s, &s), (&phi, 1.0), &Matrix3::identity()).unwrap();
         assert!(tau.amax() < 1e-6, "{tau}");
     }
 
     #[test]
-    fn acceleration_and_wind_become_net_cable_force() {
+    fn acceleration_becomes_net_cable_force() {
         let n = Nominal::default();
         let s = at(0.5, 1.0, Vector2::zeros(), Vector2::new(0.4, -0.2));
-        let wind = Vector2::new(30.0, 50.0);
-        let needed = s.acc * n.m_a - wind;
+        let needed = s.acc * n.m_a;
         let (_, accel) = drum_reference(&n, &s);
         let l = n.l_hat_t(&n.reference_pose(0.5, 1.0), &Matrix3::identity());
         let net = |phi: &[f64; 4]| {
-            let tau = feed_forward(&n, (&s, &s), (phi, 1.0), &wind, &Matrix3::identity()).unwrap();
+            let tau = feed_forward(&n, (&s, &s), (phi, 1.0), &Matrix3::identity()).unwrap();
             l * (tau - accel * n.i_m) / n.r_m
         };
-        // Cables already holding it: the command is the force M_p a - f itself, and with the
-        // wind the unit accelerates as the reference does.
+        // Cables already holding it: the command is the force M_p a itself.
         let holding = net(&holding_angles(&n, 0.5, 1.0, needed));
-        assert!((holding + wind - s.acc * n.m_a).norm() < 1e-6, "{holding}");
+        assert!((holding - s.acc * n.m_a).norm() < 1e-6, "{holding}");
         // Drums still at the bare pre-tension: the missing force is added once more, which
         // turns the drums until the cables hold it.
         let missing = net(&holding_angles(&n, 0.5, 1.0, Vector2::zeros()));

@@ -60,7 +60,7 @@ pub const KI_8_1: [f64; 6] = [2500.0, 2500.0, 1500.0, 1500.0, 1500.0, 1500.0];
 /// Default K_D diagonal [N s/m, N m s/rad]: about critical damping of each coordinate's K_P
 /// of (8-1) through G G^T at the nominal pose with the plate's masses, so that a step settles
 /// without overshoot (test `fine_step`).
-pub const KD_DEFAULT: [f64; 6] = [200.0, 200.0, 200.0, 1000.0, 1000.0, 600.0];
+pub const KD_DEFAULT: [f64; 6] = [100.0, 100.0, 100.0, 300.0, 300.0, 150.0];
 
 /// The fine stage's gains beyond the PI: the derivative diagonal.
 pub type Damping = Vector6<f64>;

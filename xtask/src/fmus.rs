@@ -52,6 +52,7 @@ pub const FMUS: &[Fmu] = &[
     fmu::<fixture_model::Oscillator>("fixture-export", "tests/fixture", None),
     fmu::<fmu_coarse::CoarseStage>("fmu-coarse-export", "fmu-coarse", Some("Coarse")),
     fmu::<fmu_fine::FineStage>("fmu-fine-export", "fmu-fine", Some("Fine")),
+    fmu::<fmu_sensors::Sensors>("fmu-sensors-export", "fmu-sensors", Some("Sensors")),
     fmu::<fmu_controller::Controller>(
         "fmu-controller-export",
         "fmu-controller",

@@ -1,16 +1,14 @@
-//! One evaluation of the control laws from the measurements of one instant.
+//! One evaluation of the control laws from the estimated plant at one instant.
 //!
 //! Coarse: u = tau_pre + u_Hinf + u_ff + u_PI (SPEC 4), each term optional, the sum limited to
 //! [tau_min, tau_max] per drum. Fine: the task-space PI (7-2) with the derivative term, plus
-//! the plate's feed-forward (each in [`crate::fine`]). `outputs` and `step` both call
-//! [`Laws::evaluate`], so the step integrates the error the outputs were computed from as long
-//! as the master sets no new inputs between the two; a Gauss-Seidel master does (the plants'
-//! outputs at t + h), which is why the fine PI integrates the error kept from `outputs`
-//! instead (`fine_pi_sampled`, in [`crate::model`]).
+//! the plate's feed-forward (each in [`crate::fine`]). The model evaluates the laws once per
+//! sample, for the instant the commands will act at.
 
 use nalgebra::{Rotation3, Vector2, Vector3, Vector4, Vector6};
 use printer_physics::rotation::q_a;
 
+use crate::estimate::Bandwidths;
 use crate::feedforward::{feed_forward, FeedForwardError};
 use crate::fine::{
     base_pose, leg_damping_feed_forward, leg_feed_forward, leg_forces, leg_inverse_dynamics,
@@ -61,7 +59,7 @@ pub enum LawError {
     },
 }
 
-/// The measurements of one instant (the controller's inputs).
+/// The plant at one instant as the controller estimates it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Measured {
     /// Unit centre of mass \[m\].
@@ -74,14 +72,11 @@ pub struct Measured {
     pub drum_rate: [f64; 4],
     /// Cable tensions at the drums \[N\].
     pub tension: [f64; 4],
-    /// Wind force on the unit \[N\].
-    pub wind: Vector2<f64>,
     /// Plate pose q_B.
     pub plate: Vector6<f64>,
     /// Plate rates q_B'.
     pub plate_rate: Vector6<f64>,
-    /// Base points' velocities dA_i/dt \[m/s\]: the backward difference of the measured base
-    /// pose over the last communication step (zero before the second).
+    /// Base points' velocities dA_i/dt \[m/s\].
     pub base_rate: [Vector3<f64>; 6],
 }
 
@@ -112,9 +107,6 @@ pub struct Settings {
     pub z_ref: f64,
     /// Fine derivative gains K_D.
     pub kd_b: [f64; 6],
-    /// The fine PI integrates the error of the last issued leg forces (see
-    /// [`crate::model::Controller`]'s step).
-    pub fine_sampled: bool,
     /// Leg damping the fine feed-forward cancels from the base's motion \[N s/m\] (0: none).
     pub fine_damping: f64,
     /// The fine feed-forward from the fine plant's inverse dynamics (else m (a_ref, g)).
@@ -123,6 +115,8 @@ pub struct Settings {
     pub identify_anchors: bool,
     /// Time constant of the yaw the feed-forward spans at \[s\] (0: level).
     pub ff_yaw_filter: f64,
+    /// The estimator's bandwidths.
+    pub bandwidths: Bandwidths,
 }
 
 /// Everything one evaluation finds.
@@ -212,7 +206,6 @@ impl Laws<'_> {
                 n,
                 (&reference, &ahead),
                 (&phi, s.ff_gain),
-                &m.wind,
                 turn.matrix(),
             )?
         } else {

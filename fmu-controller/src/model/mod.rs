@@ -1,14 +1,18 @@
-//! The controller as an FMI model ([`Controller`]) on the `fmi-export` layer.
+//! The controller as an FMI model ([`Controller`]) on the `fmi-export` layer: a digital
+//! controller that samples, computes and applies.
 //!
-//! - `initialize` checks the parameters (naming the one at fault), builds the reference track,
-//!   loads the H-infinity controller when asked, and resets the integrators;
-//! - `outputs` computes every command from the inputs of the same instant (direct feedthrough,
-//!   declared in the model structure) and the state, and keeps the plate error it used;
-//! - `step` advances the PI integrals and the H-infinity state with the inputs held over the
-//!   step; with `fine_pi_sampled` (the default) the fine PI integrates instead the plate error
-//!   its last leg forces were computed from (`Issued`). Neither allocates (the reference and
-//!   the laws are fixed-size; the H-infinity buffers are allocated at initialization); only
-//!   the first report of a limited command formats a log message.
+//! At the start of each step, t, it samples the instruments' frame shown at t (keeping the
+//! last two frames makes that the same frame under any master order, [`crate::estimate`]),
+//! advances its integrators and the H-infinity state with the errors of the commands that act
+//! from t, updates its estimator, and computes the commands for t + h from the plant it
+//! predicts for t + h: those are its outputs after the step, and they act from t + h. No
+//! output depends on an input of the same instant, so a Jacobi master and a Gauss-Seidel
+//! master in either order give it the same inputs at the same instants. Before the first
+//! step the outputs are the commands for the start, computed from the frame shown then.
+//!
+//! Nothing here allocates per step (the reference and the laws are fixed-size; the
+//! H-infinity buffers are allocated at initialization); only the first report of a limited
+//! command formats a log message.
 
 mod laws;
 mod params;
@@ -16,11 +20,12 @@ mod setup;
 mod vars;
 
 use fmi_export::{Context, Declare, Model, ModelError, ModelInfo, Values};
-use nalgebra::{Vector2, Vector3, Vector6};
+use nalgebra::{Vector3, Vector6};
 use printer_physics::rotation::q_a;
 use serde::{Deserialize, Serialize};
 
 use crate::anchors::{AnchorEstimate, CableReading};
+use crate::estimate::{Estimator, Frame, Frames, Motion};
 use crate::fine::base_pose;
 use crate::hinf::{self, Hinf};
 use crate::nominal::Nominal;
@@ -30,67 +35,24 @@ use laws::{Commands, Laws, Measured, Settings};
 use params::Params;
 use printer_physics::platform::base_points;
 use setup::{Checked, Reference};
-use vars::{AnchorOffset, Calculated, Inputs, Outputs, Vars};
+use vars::{AnchorOffset, Calculated, Outputs, Vars};
 
-/// The plate error of the last `outputs` evaluation, the one the leg forces held over the next
-/// step were computed from, with its time.
-///
-/// Why the fine PI (7-2) integrates this rather than the error of `step`'s own inputs: a
-/// Gauss-Seidel master (the orchestrator's default) steps the plants first and sets their
-/// outputs at t + h as the controller's inputs before calling `do_step(t)`, so the error of
-/// those inputs is ref(t) - q_B(t + h) = e(t + h) - v h on a straight run at speed v. The
-/// integral drives the mean of its input to zero, so the plate settles one step behind the
-/// track, a lag of v h along it that neither K_I = 0 nor the Jacobi master has. Integrating
-/// the issued error is the sampled-data PI I_(k+1) = I_k + K_I h e_k with e_k the error u_k
-/// was computed from, which removes that lag (`fine_pi_sampled = false` restores the
-/// previous behaviour; test `nozzle_order` compares them). Under a Jacobi master (libcosim's)
-/// the outputs read at t come from the inputs of t - h, so the issued error is
-/// ref(t) - q_B(t - h) and this variant leads by v h instead; the controller cannot tell the
-/// two orders apart (the same calls in the same sequence), so the switch is the master's
-/// user's to set.
+/// The commands that act from `time`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct Issued {
-    /// Time of the evaluation \[s\].
+    /// When they start to act \[s\].
     time: f64,
-    /// q_ref - q_B of that evaluation.
+    /// Coarse error (x_ref - x_A, y_ref - y_A) they were computed from \[m\].
+    coarse_error: nalgebra::Vector2<f64>,
+    /// Plate error q_ref - q_B they were computed from.
     plate_error: Vector6<f64>,
+    /// The torque sum was limited.
+    saturated: bool,
+    /// What the outputs show.
+    outputs: Outputs,
 }
 
-/// The platform's base points A_i at the last two communication points the outputs were
-/// evaluated at, for their velocities: the backward difference the fine plant also uses for
-/// its leg damping (SPEC 3).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-struct BaseHistory {
-    /// Time \[s\] and points of the newest.
-    last: Option<(f64, [Vector3<f64>; 6])>,
-    /// Time \[s\] and points of the one before.
-    before: Option<(f64, [Vector3<f64>; 6])>,
-}
-
-impl BaseHistory {
-    /// Records the points at `time`, replacing those of the same instant (outputs evaluated
-    /// again after new inputs).
-    fn record(&mut self, time: f64, points: [Vector3<f64>; 6]) {
-        if let Some((t, _)) = self.last {
-            if !same_instant(t, time) {
-                self.before = self.last;
-            }
-        }
-        self.last = Some((time, points));
-    }
-
-    /// dA_i/dt over the last two instants, zero before there are two.
-    fn rates(&self) -> [Vector3<f64>; 6] {
-        match (self.last, self.before) {
-            (Some((t1, a1)), Some((t0, a0))) => {
-                std::array::from_fn(|i| (a1[i] - a0[i]) / (t1 - t0))
-            }
-            _ => [Vector3::zeros(); 6],
-        }
-    }
-}
-
-/// The controller FMU's model: handles, settings, reference and controller states.
+/// The controller FMU's model: handles, settings, reference, estimator and controller states.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Controller {
     vars: Vars,
@@ -100,39 +62,134 @@ pub struct Controller {
     fine_pi: Pi<6>,
     hinf: Option<Hinf>,
     start_time: f64,
-    /// The last issued plate error, `None` before the first evaluation.
+    /// The last two frames of readings.
+    frames: Frames,
+    /// The plant as estimated from the frames sampled so far.
+    estimator: Option<Estimator>,
+    /// Time stamp of the newest load-cell sample the anchors' identification used \[s\].
+    anchors_stamp: f64,
+    /// The commands that act now.
     issued: Option<Issued>,
-    /// The measured base points of the last two instants.
-    base: BaseHistory,
+    /// A step was taken: the outputs are the commands it computed.
+    stepped: bool,
     /// A limited torque command has been reported in the log.
     reported: bool,
     /// The anchors as identified so far (nominal unless `identify_anchors`).
     anchors: AnchorEstimate,
-    /// The unit's yaw psi_A low-pass filtered over `ff_yaw_filter` \[rad\]: the pose the
-    /// feed-forward spans the cables at ([`crate::feedforward`]).
+    /// What the identification starts from.
+    anchors_prior: AnchorEstimate,
+    /// The unit's estimated yaw psi_A low-pass filtered over `ff_yaw_filter` \[rad\]: the pose
+    /// the feed-forward spans the cables at ([`crate::feedforward`]).
     yaw: f64,
     /// Constant (the nominal plant): rebuilt rather than stored in snapshots.
     #[serde(skip)]
     nominal: Nominal,
 }
 
-impl Controller {
-    fn measured(&self, u: &Inputs) -> Measured {
-        let p = u.pose;
-        Measured {
-            position: Vector3::new(p[0], p[1], p[2]),
-            angles: [p[3], p[4], p[5]],
-            drum_angle: u.drum_angle,
-            drum_rate: u.drum_rate,
-            tension: u.tension,
-            wind: Vector2::from(u.wind),
-            plate: Vector6::from(u.plate),
-            plate_rate: Vector6::from(u.plate_rate),
-            base_rate: self.base.rates(),
+/// Where the controller sends the unit and the plate: the reference track, level, the unit at
+/// its start height and the plate at the nozzle's.
+#[derive(Clone, Copy)]
+struct Targets<'a> {
+    reference: &'a Reference,
+    start: f64,
+    z_unit: f64,
+    z_plate: f64,
+}
+
+impl<'a> Targets<'a> {
+    fn new(reference: &'a Reference, start: f64, nominal: &Nominal, settings: &Settings) -> Self {
+        Targets {
+            reference,
+            start,
+            z_unit: nominal.z_a,
+            z_plate: settings.z_ref,
         }
     }
 
-    fn commands(&self, time: f64, m: &Measured) -> Result<Commands, ModelError> {
+    fn unit(&self, time: f64) -> Motion<6> {
+        let s = self.reference.trajectory().sample(time - self.start);
+        let pose = [s.pos.x, s.pos.y, self.z_unit, 0.0, 0.0, 0.0];
+        (pose, [s.vel.x, s.vel.y, 0.0, 0.0, 0.0, 0.0])
+    }
+
+    fn plate(&self, time: f64) -> Motion<6> {
+        let (mut pose, rate) = self.unit(time);
+        pose[2] = self.z_plate;
+        (pose, rate)
+    }
+}
+
+impl Controller {
+    fn targets(&self) -> Targets<'_> {
+        Targets::new(&self.reference, self.start_time, &self.nominal, &self.settings)
+    }
+
+    fn unit_reference(&self, time: f64) -> Motion<6> {
+        self.targets().unit(time)
+    }
+
+    fn estimator(&self) -> Result<&Estimator, ModelError> {
+        self.estimator
+            .as_ref()
+            .ok_or_else(|| ModelError::new("the controller has sampled no readings yet"))
+    }
+
+    /// The plant at `time` as the estimator predicts it.
+    fn predicted(&self, time: f64, h: f64) -> Result<Measured, ModelError> {
+        let e = self.estimator()?;
+        let (unit, _) = e.unit(time, self.unit_reference(time));
+        let (plate, plate_rate) = e.plate(time, self.targets().plate(time));
+        let (drum_angle, drum_rate) = e.drums(time);
+        let points = |u: &[f64; 6]| {
+            let pose = base_pose(Vector3::new(u[0], u[1], u[2]), u[3], u[4], u[5]);
+            base_points(&self.nominal.platform, &pose)
+        };
+        let before = time - h;
+        let (earlier, _) = e.unit(before, self.unit_reference(before));
+        let (now, then) = (points(&unit), points(&earlier));
+        Ok(Measured {
+            position: Vector3::new(unit[0], unit[1], unit[2]),
+            angles: [unit[3], unit[4], unit[5]],
+            drum_angle,
+            drum_rate,
+            tension: e.tensions().values,
+            plate: Vector6::from(plate),
+            plate_rate: Vector6::from(plate_rate),
+            base_rate: std::array::from_fn(|i| (now[i] - then[i]) / h),
+        })
+    }
+
+    /// Feeds the frame to the estimator (starting it on the first) and the anchors'
+    /// identification (with the cables as the estimator sees them when the load cells read).
+    fn sample(&mut self, frame: &Frame) {
+        let targets = Targets::new(&self.reference, self.start_time, &self.nominal, &self.settings);
+        let unit = |t| targets.unit(t);
+        let plate = |t| targets.plate(t);
+        match &mut self.estimator {
+            Some(e) => e.observe(frame, unit, plate),
+            None => {
+                let e = Estimator::new(self.settings.bandwidths, frame, unit, plate);
+                self.estimator = Some(e);
+            }
+        }
+        let Some(e) = &self.estimator else { return };
+        let cells = *e.tensions();
+        if self.settings.identify_anchors && cells.stamp > self.anchors_stamp {
+            let (u, _) = e.unit(cells.stamp, self.unit_reference(cells.stamp));
+            let reading = CableReading {
+                position: Vector3::new(u[0], u[1], u[2]),
+                rotation: q_a(u[3], u[4], u[5]),
+                drum_angle: e.drums(cells.stamp).0,
+                tension: cells.values,
+            };
+            self.anchors.update(&self.nominal, &reading);
+            self.anchors_stamp = cells.stamp;
+        }
+    }
+
+    /// The commands that act from `time` (the last sample is `h` earlier, or now at the start).
+    fn compute(&mut self, time: f64, h: f64, cx: &mut Context) -> Result<Issued, ModelError> {
+        let m = self.predicted(time, h)?;
         let identified;
         let nominal = if self.settings.identify_anchors {
             identified = self.anchors.apply(&self.nominal);
@@ -149,8 +206,36 @@ impl Controller {
             hinf: self.hinf.as_ref(),
             yaw: self.yaw,
         };
-        laws.evaluate(time - self.start_time, m)
-            .map_err(ModelError::new)
+        let c = laws
+            .evaluate(time - self.start_time, &m)
+            .map_err(ModelError::new)?;
+        self.report(time, &c, cx);
+        Ok(self.issue(time, &c))
+    }
+
+    fn issue(&self, time: f64, c: &Commands) -> Issued {
+        let [tau_pre, tau_ff, tau_pi, tau_hinf] = c.terms.map(Into::into);
+        Issued {
+            time,
+            coarse_error: c.coarse_error,
+            plate_error: c.plate_error,
+            saturated: c.saturated,
+            outputs: Outputs {
+                tau: c.tau.into(),
+                force: c.force.into(),
+                reference: [c.reference.pos.x, c.reference.pos.y],
+                e_a: c.coarse_error.norm(),
+                e_b: c.plate_error.fixed_rows::<2>(0).norm(),
+                tau_pre,
+                tau_ff,
+                tau_pi,
+                tau_hinf,
+                anchor_offsets: self
+                    .anchors
+                    .offsets()
+                    .map(|d| AnchorOffset { dx: d.x, dy: d.y }),
+            },
+        }
     }
 
     /// Logs, once per run, a torque command at its limit.
@@ -168,30 +253,14 @@ impl Controller {
     }
 }
 
-/// What the anchors' identification measures: the cables at the measured pose.
-fn cable_reading(m: &Measured) -> CableReading {
-    let [phi, theta, psi] = m.angles;
-    CableReading {
-        position: m.position,
-        rotation: q_a(phi, theta, psi),
-        drum_angle: m.drum_angle,
-        tension: m.tension,
-    }
-}
-
-/// Whether `a` and `b` \[s\] are the same communication point, to the tolerance `do_step`
-/// checks its time with.
-fn same_instant(a: f64, b: f64) -> bool {
-    (a - b).abs() <= 1e-9 * a.abs().max(1.0)
-}
-
 impl Model for Controller {
     const INFO: ModelInfo = ModelInfo {
         model_name: "Controller",
         model_identifier: "Controller",
         description: "Controller of the dual-stage 3D concrete printer: reference tracks, \
                       pre-tension, H-infinity, feed-forward and PI for the cable-driven coarse \
-                      stage, task-space PI for the Stewart-Gough fine stage",
+                      stage, task-space PI for the Stewart-Gough fine stage, an estimator of \
+                      the plant from its instruments",
         version: env!("CARGO_PKG_VERSION"),
         default_stop_time: 10.0,
         default_step: 0.005,
@@ -207,10 +276,14 @@ impl Model for Controller {
             fine_pi: defaults.fine_pi,
             hinf: None,
             start_time: 0.0,
+            frames: Frames::default(),
+            estimator: None,
+            anchors_stamp: f64::NEG_INFINITY,
             issued: None,
-            base: BaseHistory::default(),
+            stepped: false,
             reported: false,
             anchors: defaults.anchors,
+            anchors_prior: defaults.anchors,
             yaw: 0.0,
             nominal: Nominal::default(),
         }
@@ -231,6 +304,7 @@ impl Model for Controller {
         self.coarse_pi = checked.coarse_pi;
         self.fine_pi = checked.fine_pi;
         self.anchors = checked.anchors;
+        self.anchors_prior = checked.anchors;
         self.yaw = 0.0;
         self.hinf = if self.settings.hinf {
             let bad = |e| ModelError::invalid_parameter("hinf_design", e);
@@ -250,52 +324,34 @@ impl Model for Controller {
             .check_pretension(&self.nominal, &self.settings, cx)
             .map_err(ModelError::new)?;
         self.start_time = start;
+        self.frames = Frames::default();
+        self.estimator = None;
+        self.anchors_stamp = f64::NEG_INFINITY;
         self.issued = None;
-        self.base = BaseHistory::default();
+        self.stepped = false;
         self.reported = false;
         Ok(())
     }
 
-    fn outputs(&mut self, time: f64, v: &mut Values, _cx: &mut Context) -> Result<(), ModelError> {
-        let u = v.read(&self.vars.inputs)?;
-        let m = self.measured(&u);
-        if self.issued.is_none() && self.settings.ff_yaw_filter > 0.0 {
-            // The filter starts where the unit is: its start equilibrium turns it a little
-            // when the anchors are misaligned.
-            self.yaw = m.angles[2];
+    fn outputs(&mut self, time: f64, v: &mut Values, cx: &mut Context) -> Result<(), ModelError> {
+        if !self.stepped {
+            // The commands for the start, from the frame shown now: sampled afresh whenever
+            // the master sets the readings again before the first step.
+            let frame = v.read(&self.vars.inputs)?.frame();
+            self.estimator = None;
+            self.anchors = self.anchors_prior;
+            self.anchors_stamp = f64::NEG_INFINITY;
+            self.sample(&frame);
+            if let Some(e) = &self.estimator {
+                // The yaw filter starts where the unit is: its start equilibrium turns it a
+                // little when the anchors are misaligned.
+                self.yaw = e.unit(time, self.unit_reference(time)).0[5];
+            }
+            self.issued = Some(self.compute(time, Self::INFO.default_step, cx)?);
         }
-        if self.settings.identify_anchors && self.issued.is_none() {
-            // The first command already spans the cables from measured anchors (without it,
-            // a misaligned set-up starts with a kick of both stages).
-            self.anchors.update(&self.nominal, &cable_reading(&m));
+        if let Some(i) = &self.issued {
+            v.write(&self.vars.outputs, &i.outputs);
         }
-        let [phi, theta, psi] = m.angles;
-        let pose = base_pose(m.position, phi, theta, psi);
-        self.base
-            .record(time, base_points(&self.nominal.platform, &pose));
-        // Measured again: the base points' rates include the instant just recorded.
-        let c = self.commands(time, &self.measured(&u))?;
-        self.issued = Some(Issued {
-            time,
-            plate_error: c.plate_error,
-        });
-        let [tau_pre, tau_ff, tau_pi, tau_hinf] = c.terms.map(Into::into);
-        let out = Outputs {
-            tau: c.tau.into(),
-            force: c.force.into(),
-            reference: [c.reference.pos.x, c.reference.pos.y],
-            e_a: c.coarse_error.norm(),
-            e_b: c.plate_error.fixed_rows::<2>(0).norm(),
-            tau_pre,
-            tau_ff,
-            tau_pi,
-            tau_hinf,
-            anchor_offsets: self
-                .anchors
-                .offsets()
-                .map(|d| AnchorOffset { dx: d.x, dy: d.y }),
-        };
-        v.write(&self.vars.outputs, &out);
         Ok(())
     }
 
@@ -306,31 +362,30 @@ impl Model for Controller {
         v: &mut Values,
         cx: &mut Context,
     ) -> Result<(), ModelError> {
-        let m = self.measured(&v.read(&self.vars.inputs)?);
-        let c = self.commands(time, &m)?;
-        self.report(time, &c, cx);
+        self.frames.push(v.read(&self.vars.inputs)?.frame());
+        let issued = self
+            .issued
+            .ok_or_else(|| ModelError::new("the controller has issued no commands yet"))?;
         if self.settings.pi {
-            self.coarse_pi.advance(&c.coarse_error, h, c.saturated);
+            self.coarse_pi
+                .advance(&issued.coarse_error, h, issued.saturated);
         }
         if let Some(k) = self.hinf.as_mut() {
-            k.advance(&c.coarse_error, h).map_err(ModelError::new)?;
+            k.advance(&issued.coarse_error, h).map_err(ModelError::new)?;
         }
-        if self.settings.identify_anchors {
-            self.anchors.update(&self.nominal, &cable_reading(&m));
+        if self.settings.fine {
+            self.fine_pi.advance(&issued.plate_error, h, false);
+        }
+        if let Some(frame) = self.frames.as_of(time).copied() {
+            self.sample(&frame);
         }
         let filter = self.settings.ff_yaw_filter;
         if filter > 0.0 {
-            self.yaw += (h / filter).min(1.0) * (m.angles[2] - self.yaw);
+            let yaw = self.estimator()?.unit(time, self.unit_reference(time)).0[5];
+            self.yaw += (h / filter).min(1.0) * (yaw - self.yaw);
         }
-        if self.settings.fine {
-            let error = match self.issued {
-                Some(i) if self.settings.fine_sampled && same_instant(i.time, time) => {
-                    i.plate_error
-                }
-                _ => c.plate_error,
-            };
-            self.fine_pi.advance(&error, h, false);
-        }
+        self.issued = Some(self.compute(time + h, h, cx)?);
+        self.stepped = true;
         Ok(())
     }
 }

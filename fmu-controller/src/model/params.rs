@@ -5,6 +5,8 @@
 use fmi_export::Variables;
 use serde::{Deserialize, Serialize};
 
+use printer_physics::actuator::DRUM_MOTOR;
+
 use crate::anchors::PRIOR_SD;
 use crate::feedforward::{FF_LOOKAHEAD, FF_STIFFNESS_GAIN, FF_YAW_FILTER};
 use crate::fine::{KD_DEFAULT, KI_8_1, KP_8_1};
@@ -14,8 +16,12 @@ use crate::trajectory::limits::{MAX_SPEED, MIN_SPEED};
 /// The plate coordinates, as the fine gains name them (kp_B_x .. kp_B_zeta).
 pub(super) const AXES_B: [&str; 6] = ["x", "y", "z", "alpha", "beta", "zeta"];
 
-/// Defaults of tau_min and tau_max, N m (tau_pre_min starts at the coarse plant's own).
-pub(super) const TORQUE_LIMITS: [f64; 2] = [0.0, 20000.0];
+/// Defaults of tau_min and tau_max, N m: no negative torque (a drum only pulls), and the drum
+/// motors' limit (tau_pre_min starts at the coarse plant's own).
+pub(super) const TORQUE_LIMITS: [f64; 2] = [0.0, DRUM_MOTOR.max];
+
+/// Defaults of the estimator's bandwidths (rad/s): unit, plate, drums.
+pub(super) const ESTIMATOR_BANDWIDTH: [f64; 3] = [30.0, 200.0, 120.0];
 
 /// Every parameter, as the model description declares it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Variables)]
@@ -157,12 +163,6 @@ pub struct Params {
         description = "nozzle height the fine stage holds (plate B centre)"
     )]
     pub z_b_ref: f64,
-    /// The fine PI integrates the error its last leg forces were computed from.
-    #[fmi(
-        name = "fine_pi_sampled",
-        description = "fine PI (7-2) integrates the error its last leg forces were computed from: no one-step lag under a Gauss-Seidel master (the orchestrator's default), which sets the plants' outputs at t + h before the controller's do_step(t); false: the error of do_step's inputs, as before (right under a Jacobi master such as libcosim's)"
-    )]
-    pub fine_sampled: bool,
     /// Leg damping the fine feed-forward cancels \[N s/m\].
     #[fmi(
         name = "f_p_ff_B",
@@ -193,6 +193,17 @@ pub struct Params {
         description = "feed-forward stiffness term spans the cables at the unit's measured yaw low-pass filtered with this time constant (0: at a level unit, as 5-76)"
     )]
     pub ff_yaw_filter: f64,
+    /// Bandwidths of the estimator's filters \[rad/s\]: unit, plate, drums.
+    #[fmi(
+        names = ["estimator_bandwidth_A", "estimator_bandwidth_B", "estimator_bandwidth_drum"],
+        unit = "rad/s",
+        descriptions = [
+            "bandwidth of the filters that estimate the unit's pose and rates from its tracker",
+            "bandwidth of the filters that estimate the plate's pose and rates from its tracker",
+            "bandwidth of the filters that estimate the drum angles and rates from the encoders",
+        ]
+    )]
+    pub estimator_bandwidth: [f64; 3],
 }
 
 impl Default for Params {
@@ -221,12 +232,12 @@ impl Default for Params {
             fine_mass: nominal.plate_mass,
             integral_max_b: 500.0,
             z_b_ref: nominal.plate_height(),
-            fine_sampled: true,
             fine_damping: 0.0,
             fine_dynamics: true,
             identify_anchors: true,
             anchor_prior_sd: PRIOR_SD,
             ff_yaw_filter: FF_YAW_FILTER,
+            estimator_bandwidth: ESTIMATOR_BANDWIDTH,
         }
     }
 }

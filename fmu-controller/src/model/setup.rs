@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 use super::laws::Settings;
 use super::params::{Params, AXES_B};
 use crate::anchors::AnchorEstimate;
+use crate::estimate::Bandwidths;
 use crate::nominal::Nominal;
 use crate::pi::Pi;
 use crate::pretension::{pretension, PretensionError};
@@ -196,6 +197,14 @@ pub fn check_parameters(p: &Params) -> Result<Checked, ModelError> {
         "f_p_ff_B",
         "must be zero or positive and finite",
     )?;
+    for (name, w) in [
+        ("estimator_bandwidth_A", p.estimator_bandwidth[0]),
+        ("estimator_bandwidth_B", p.estimator_bandwidth[1]),
+        ("estimator_bandwidth_drum", p.estimator_bandwidth[2]),
+    ] {
+        // Beyond the controller's sampling rate (2 pi 200 Hz) a filter only passes noise on.
+        require(w > 0.0 && w <= 1000.0, name, "must be in (0, 1000] rad/s")?;
+    }
     Ok(Checked::new(p))
 }
 
@@ -216,11 +225,15 @@ impl Checked {
                 tau_limits: [p.tau_min, p.tau_max],
                 z_ref: p.z_b_ref,
                 kd_b: p.kd_b,
-                fine_sampled: p.fine_sampled,
                 fine_damping: p.fine_damping,
                 fine_dynamics: p.fine_dynamics,
                 identify_anchors: p.identify_anchors,
                 ff_yaw_filter: p.ff_yaw_filter,
+                bandwidths: Bandwidths {
+                    unit: p.estimator_bandwidth[0],
+                    plate: p.estimator_bandwidth[1],
+                    drums: p.estimator_bandwidth[2],
+                },
             },
             anchors: AnchorEstimate::new(p.anchor_prior_sd),
             coarse_pi: Pi::new(

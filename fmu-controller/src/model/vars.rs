@@ -1,81 +1,118 @@
-//! The controller's inputs and outputs, with SPEC 7's names: the coarse and fine plants'
-//! outputs as inputs under the same names, the commands and the coarse command's terms as
-//! outputs, each declared on its field with the inputs it depends on at the same instant.
+//! The controller's inputs and outputs, with SPEC 7's names: the instruments' readings (the
+//! Sensors FMU's outputs, `_meas`, with their time stamps) as inputs, the commands and the
+//! coarse command's terms as outputs. No output depends on an input of the same instant: the
+//! controller samples at the start of each step and its commands act from the next.
 
 use fmi_export::Variables;
-use printer_physics::interface::{PLATE_POSE, PLATE_RATE, UNIT_POSE};
+use printer_physics::interface::{DRUM_ANGLE_MEAS, PLATE_POSE_MEAS, TENSION_MEAS, UNIT_POSE_MEAS};
 use serde::{Deserialize, Serialize};
 
 use super::params::{Params, ParamsRefs};
+use crate::estimate::{Frame, Reading};
 use crate::nominal::Nominal;
 
-/// The measurements: the plants' outputs, under their names.
+/// What the instruments show (the Sensors FMU's outputs, under their names).
 #[derive(Clone, Copy, Debug, PartialEq, Variables)]
 #[fmi(input)]
 pub struct Inputs {
-    /// x_A .. psi_A.
-    #[fmi(table = UNIT_POSE)]
-    pub pose: [f64; 6],
-    /// phi_m_1..4 \[rad\].
+    /// x_A_meas .. psi_A_meas: the unit's tracker.
+    #[fmi(table = UNIT_POSE_MEAS)]
+    pub unit: [f64; 6],
+    /// When the unit's sample was taken \[s\].
     #[fmi(
-        name = "phi_m",
-        unit = "rad",
-        description = "drum {i} angle, l_{i} = l_0 - r_m phi_m_{i} (feed-forward 5-76)"
+        name = "tracker_A_stamp",
+        unit = "s",
+        description = "time the unit tracker's sample was taken (the latency is compensated from it)"
     )]
-    pub drum_angle: [f64; 4],
-    /// omega_m_1..4 \[rad/s\].
-    #[fmi(
-        name = "omega_m",
-        unit = "rad/s",
-        description = "drum {i} rate (predicts the drum angle for the feed-forward)"
-    )]
-    pub drum_rate: [f64; 4],
-    /// tension_1..4 \[N\].
-    #[fmi(
-        unit = "N",
-        description = "cable {i} tension at the drum, a load cell (identifies anchor {i}; 0 if unconnected)"
-    )]
-    pub tension: [f64; 4],
-    /// F_wind_x, F_wind_y \[N\].
-    #[fmi(
-        names = ["F_wind_x", "F_wind_y"],
-        unit = "N",
-        descriptions = [
-            "measured wind force x on the unit (feed-forward; 0 if unconnected)",
-            "measured wind force y on the unit (feed-forward; 0 if unconnected)",
-        ]
-    )]
-    pub wind: [f64; 2],
-    /// x_B .. zeta_B.
-    #[fmi(table = PLATE_POSE)]
+    pub unit_stamp: f64,
+    /// x_B_meas .. zeta_B_meas: the platform's tracker.
+    #[fmi(table = PLATE_POSE_MEAS)]
     pub plate: [f64; 6],
-    /// vx_B .. dzeta_B.
-    #[fmi(table = PLATE_RATE)]
-    pub plate_rate: [f64; 6],
+    /// When the plate's sample was taken \[s\].
+    #[fmi(
+        name = "tracker_B_stamp",
+        unit = "s",
+        description = "time the platform tracker's sample was taken"
+    )]
+    pub plate_stamp: f64,
+    /// phi_m_1_meas .. phi_m_4_meas: the drum encoders \[rad\].
+    #[fmi(table = DRUM_ANGLE_MEAS)]
+    pub drum: [f64; 4],
+    /// When the encoders' sample was taken \[s\].
+    #[fmi(
+        name = "encoder_stamp",
+        unit = "s",
+        description = "time the encoders' sample was taken"
+    )]
+    pub drum_stamp: f64,
+    /// tension_1_meas .. tension_4_meas: the load cells \[N\].
+    #[fmi(table = TENSION_MEAS)]
+    pub tension: [f64; 4],
+    /// When the load cells' sample was taken \[s\].
+    #[fmi(
+        name = "loadcell_stamp",
+        unit = "s",
+        description = "time the load cells' sample was taken"
+    )]
+    pub tension_stamp: f64,
+    /// When the instruments showed these readings \[s\].
+    #[fmi(
+        name = "frame_time",
+        unit = "s",
+        description = "time the instruments showed these readings: the controller samples the frame of each step's start"
+    )]
+    pub frame_time: f64,
 }
 
 impl Default for Inputs {
     /// The unit and the plate at rest at their nominal heights.
     fn default() -> Self {
         let nominal = Nominal::default();
-        let mut pose = [0.0; 6];
-        pose[2] = nominal.z_a;
+        let mut unit = [0.0; 6];
+        unit[2] = nominal.z_a;
         let mut plate = [0.0; 6];
         plate[2] = nominal.plate_height();
         Inputs {
-            pose,
-            drum_angle: [0.0; 4],
-            drum_rate: [0.0; 4],
-            tension: [0.0; 4],
-            wind: [0.0; 2],
+            unit,
+            unit_stamp: 0.0,
             plate,
-            plate_rate: [0.0; 6],
+            plate_stamp: 0.0,
+            drum: [0.0; 4],
+            drum_stamp: 0.0,
+            tension: [0.0; 4],
+            tension_stamp: 0.0,
+            frame_time: 0.0,
+        }
+    }
+}
+
+impl Inputs {
+    /// The readings as one frame.
+    pub fn frame(&self) -> Frame {
+        Frame {
+            time: self.frame_time,
+            unit: Reading {
+                stamp: self.unit_stamp,
+                values: self.unit,
+            },
+            plate: Reading {
+                stamp: self.plate_stamp,
+                values: self.plate,
+            },
+            drums: Reading {
+                stamp: self.drum_stamp,
+                values: self.drum,
+            },
+            tensions: Reading {
+                stamp: self.tension_stamp,
+                values: self.tension,
+            },
         }
     }
 }
 
 /// The identified offset of one anchor from its nominal position.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Variables)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, Variables)]
 #[fmi(output)]
 pub struct AnchorOffset {
     /// x \[m\].
@@ -95,22 +132,20 @@ pub struct AnchorOffset {
 }
 
 /// The commands, the errors and the coarse command's terms.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Variables)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize, Variables)]
 #[fmi(output)]
 pub struct Outputs {
     /// tau_1..4, the total drum torques \[N m\].
     #[fmi(
         unit = "N.m",
-        description = "drum {i} torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited",
-        depends = ["pose", "phi_m", "omega_m", "wind"]
+        description = "drum {i} torque command, tau_pre + tau_hinf + tau_ff + tau_pi, limited"
     )]
     pub tau: [f64; 4],
     /// f_1..6, the leg forces \[N\].
     #[fmi(
         name = "f",
         unit = "N",
-        description = "leg {i} force command (7-2), positive extends it",
-        depends = ["pose", "plate", "plate_rate"]
+        description = "leg {i} force command (7-2), positive extends it"
     )]
     pub force: [f64; 6],
     /// x_ref, y_ref \[m\].
@@ -124,16 +159,14 @@ pub struct Outputs {
     #[fmi(
         name = "e_A",
         unit = "m",
-        description = "coarse error norm |(x_A - x_ref, y_A - y_ref)|",
-        depends = ["x_A", "y_A"]
+        description = "coarse error norm |(x_A - x_ref, y_A - y_ref)| as the controller estimates it"
     )]
     pub e_a: f64,
     /// e_B \[m\].
     #[fmi(
         name = "e_B",
         unit = "m",
-        description = "nozzle error norm |(x_B - x_ref, y_B - y_ref)|",
-        depends = ["x_B", "y_B"]
+        description = "nozzle error norm |(x_B - x_ref, y_B - y_ref)| as the controller estimates it"
     )]
     pub e_b: f64,
     /// The pre-tension term \[N m\].
@@ -145,22 +178,19 @@ pub struct Outputs {
     /// The feed-forward term \[N m\].
     #[fmi(
         unit = "N.m",
-        description = "drum {i} torque: the feed-forward (5-76) term",
-        depends = ["phi_m", "omega_m", "wind"]
+        description = "drum {i} torque: the feed-forward (5-76) term"
     )]
     pub tau_ff: [f64; 4],
     /// The PI term \[N m\].
     #[fmi(
         unit = "N.m",
-        description = "drum {i} torque: the PI (5-1) term",
-        depends = ["pose"]
+        description = "drum {i} torque: the PI (5-1) term"
     )]
     pub tau_pi: [f64; 4],
     /// The H-infinity term \[N m\].
     #[fmi(
         unit = "N.m",
-        description = "drum {i} torque: the H-infinity (5-4) term",
-        depends = ["x_A", "y_A"]
+        description = "drum {i} torque: the H-infinity (5-4) term"
     )]
     pub tau_hinf: [f64; 4],
     /// anchor_dx_hat_i, anchor_dy_hat_i.
