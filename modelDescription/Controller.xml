@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{f08a974c-06ec-2f38-7ec1-24aeccfacbf9}" description="Controller of the dual-stage 3D concrete printer: reference tracks, pre-tension, H-infinity, feed-forward and PI for the cable-driven coarse stage, task-space PI for the Stewart-Gough fine stage, an estimator of the plant from its instruments" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{d2a6f860-3767-5406-2716-89f1fb805c51}" description="Controller of the dual-stage 3D concrete printer: reference tracks, pre-tension, H-infinity, feed-forward and PI for the cable-driven coarse stage, task-space PI for the Stewart-Gough fine stage, an estimator of the plant from its instruments" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -351,7 +351,7 @@
       <Real unit="m" start="0.56"/>
     </ScalarVariable>
     <ScalarVariable name="f_p_ff_B" valueReference="100" description="leg damping whose pull by the base's motion the fine feed-forward cancels (0: none; 50, the plant's f_p: all of it)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" start="50.0"/>
     </ScalarVariable>
     <ScalarVariable name="fine_ff_dynamics" valueReference="101" description="fine feed-forward (with enable_fine_ff) from the fine plant's inverse dynamics (3-65) along the reference (false: m_ff_B (a_ref, g) of the plate's weight and acceleration)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
@@ -366,7 +366,7 @@
       <Real unit="s" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="estimator_bandwidth_A" valueReference="105" description="bandwidth of the filters that estimate the unit's pose and rates from its tracker" causality="parameter" variability="fixed">
-      <Real unit="rad/s" start="30.0"/>
+      <Real unit="rad/s" start="60.0"/>
     </ScalarVariable>
     <ScalarVariable name="estimator_bandwidth_B" valueReference="106" description="bandwidth of the filters that estimate the plate's pose and rates from its tracker" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="200.0"/>

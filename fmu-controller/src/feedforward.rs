@@ -132,9 +132,23 @@ pub fn cable_force(
     l * h
 }
 
-/// tau_ff of (5-76) [N m] for the reference `sample`, and the stiffness term K evaluated at the reference `ahead` with drum angles `phi` \[rad\] (the
-/// caller predicts both to the same instant inside the hold interval, see the module doc),
-/// with the unit turned by `rotation` (its slow yaw, see the module doc).
+/// The stiffness term's gain at the reference `sample` for the gain `gain` at the origin: the
+/// term feeds the drum angles back with the cables' axial stiffness EA / l, which the
+/// shortest cable sets, so the gain shrinks with that cable's span to keep the loop's gain
+/// what it is at the origin (all cables l_0 long).
+pub fn stiffness_gain(nominal: &Nominal, sample: &Sample, gain: f64) -> f64 {
+    let p = nominal.reference_pose(sample.pos.x, sample.pos.y);
+    let shortest = (0..4)
+        .map(|i| (p + nominal.c0[i] - nominal.anchors[i]).norm())
+        .fold(f64::INFINITY, f64::min);
+    gain * (shortest / nominal.l_0).min(1.0)
+}
+
+/// tau_ff of (5-76) [N m] for the reference `sample`, and the stiffness term K evaluated at
+/// the reference `ahead` with drum angles `phi` \[rad\] (the caller predicts both to the
+/// same instant inside the hold interval, see the module doc), with the unit turned by
+/// `rotation` (its slow yaw, see the module doc); `gain` is the term's gain at the origin
+/// ([`stiffness_gain`]).
 pub fn feed_forward(
     nominal: &Nominal,
     (sample, ahead): (&Sample, &Sample),
@@ -150,6 +164,7 @@ pub fn feed_forward(
     let gram_inv = (l * l.transpose()).try_inverse().ok_or(singular)?;
     let needed = sample.acc * nominal.m_a;
     let stiffness = needed - cable_force(nominal, ahead, phi, rotation);
+    let gain = stiffness_gain(nominal, sample, gain);
     let tension = l.transpose() * (gram_inv * (needed + stiffness * gain));
     let (rate, accel) = drum_reference(nominal, sample);
     Ok(tension * nominal.r_m + accel * nominal.i_m + rate * nominal.f_m)

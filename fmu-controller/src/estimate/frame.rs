@@ -59,7 +59,10 @@ impl Frames {
     /// The newest frame shown at or before `time`.
     pub fn as_of(&self, time: f64) -> Option<&Frame> {
         let shown = |f: &&Frame| f.time <= time || same(f.time, time);
-        self.newest.as_ref().filter(shown).or(self.before.as_ref().filter(shown))
+        self.newest
+            .as_ref()
+            .filter(shown)
+            .or(self.before.as_ref().filter(shown))
     }
 }
 
@@ -68,9 +71,21 @@ mod tests {
     use super::*;
 
     fn frame(time: f64) -> Frame {
-        let r6 = Reading { stamp: time, values: [time; 6] };
-        let r4 = Reading { stamp: time, values: [time; 4] };
-        Frame { time, unit: r6, plate: r6, drums: r4, tensions: r4 }
+        let r6 = Reading {
+            stamp: time,
+            values: [time; 6],
+        };
+        let r4 = Reading {
+            stamp: time,
+            values: [time; 4],
+        };
+        Frame {
+            time,
+            unit: r6,
+            plate: r6,
+            drums: r4,
+            tensions: r4,
+        }
     }
 
     #[test]

@@ -202,12 +202,7 @@ impl Laws<'_> {
             let phi: [f64; 4] =
                 std::array::from_fn(|i| m.drum_angle[i] + s.ff_lookahead * m.drum_rate[i]);
             let turn = Rotation3::from_axis_angle(&Vector3::z_axis(), self.yaw);
-            feed_forward(
-                n,
-                (&reference, &ahead),
-                (&phi, s.ff_gain),
-                turn.matrix(),
-            )?
+            feed_forward(n, (&reference, &ahead), (&phi, s.ff_gain), turn.matrix())?
         } else {
             Vector4::zeros()
         };

@@ -121,7 +121,12 @@ impl<'a> Targets<'a> {
 
 impl Controller {
     fn targets(&self) -> Targets<'_> {
-        Targets::new(&self.reference, self.start_time, &self.nominal, &self.settings)
+        Targets::new(
+            &self.reference,
+            self.start_time,
+            &self.nominal,
+            &self.settings,
+        )
     }
 
     fn unit_reference(&self, time: f64) -> Motion<6> {
@@ -162,7 +167,12 @@ impl Controller {
     /// Feeds the frame to the estimator (starting it on the first) and the anchors'
     /// identification (with the cables as the estimator sees them when the load cells read).
     fn sample(&mut self, frame: &Frame) {
-        let targets = Targets::new(&self.reference, self.start_time, &self.nominal, &self.settings);
+        let targets = Targets::new(
+            &self.reference,
+            self.start_time,
+            &self.nominal,
+            &self.settings,
+        );
         let unit = |t| targets.unit(t);
         let plate = |t| targets.plate(t);
         match &mut self.estimator {
@@ -371,7 +381,8 @@ impl Model for Controller {
                 .advance(&issued.coarse_error, h, issued.saturated);
         }
         if let Some(k) = self.hinf.as_mut() {
-            k.advance(&issued.coarse_error, h).map_err(ModelError::new)?;
+            k.advance(&issued.coarse_error, h)
+                .map_err(ModelError::new)?;
         }
         if self.settings.fine {
             self.fine_pi.advance(&issued.plate_error, h, false);

@@ -6,6 +6,7 @@ use fmi_export::Variables;
 use serde::{Deserialize, Serialize};
 
 use printer_physics::actuator::DRUM_MOTOR;
+use printer_physics::nominal::FINE;
 
 use crate::anchors::PRIOR_SD;
 use crate::feedforward::{FF_LOOKAHEAD, FF_STIFFNESS_GAIN, FF_YAW_FILTER};
@@ -21,7 +22,7 @@ pub(super) const AXES_B: [&str; 6] = ["x", "y", "z", "alpha", "beta", "zeta"];
 pub(super) const TORQUE_LIMITS: [f64; 2] = [0.0, DRUM_MOTOR.max];
 
 /// Defaults of the estimator's bandwidths (rad/s): unit, plate, drums.
-pub(super) const ESTIMATOR_BANDWIDTH: [f64; 3] = [30.0, 200.0, 120.0];
+pub(super) const ESTIMATOR_BANDWIDTH: [f64; 3] = [60.0, 200.0, 120.0];
 
 /// Every parameter, as the model description declares it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Variables)]
@@ -232,7 +233,7 @@ impl Default for Params {
             fine_mass: nominal.plate_mass,
             integral_max_b: 500.0,
             z_b_ref: nominal.plate_height(),
-            fine_damping: 0.0,
+            fine_damping: FINE.leg.f_p,
             fine_dynamics: true,
             identify_anchors: true,
             anchor_prior_sd: PRIOR_SD,

@@ -182,10 +182,7 @@ pub struct Outputs {
     )]
     pub tau_ff: [f64; 4],
     /// The PI term \[N m\].
-    #[fmi(
-        unit = "N.m",
-        description = "drum {i} torque: the PI (5-1) term"
-    )]
+    #[fmi(unit = "N.m", description = "drum {i} torque: the PI (5-1) term")]
     pub tau_pi: [f64; 4],
     /// The H-infinity term \[N m\].
     #[fmi(
