@@ -221,10 +221,26 @@ mod tests {
         // Cables already holding it: the command is the force M_p a itself.
         let holding = net(&holding_angles(&n, 0.5, 1.0, needed));
         assert!((holding - s.acc * n.m_a).norm() < 1e-6, "{holding}");
-        // Drums still at the bare pre-tension: the missing force is added once more, which
-        // turns the drums until the cables hold it.
+        // Drums still at the bare pre-tension: the missing force is added once more, times the
+        // stiffness term's gain there, which turns the drums until the cables hold it.
         let missing = net(&holding_angles(&n, 0.5, 1.0, Vector2::zeros()));
-        assert!((missing - needed * 2.0).norm() < 1e-6, "{missing}");
+        let g = stiffness_gain(&n, &s, 1.0);
+        assert!((missing - needed * (1.0 + g)).norm() < 1e-6, "{missing}");
+    }
+
+    #[test]
+    fn the_stiffness_gain_falls_with_the_shortest_cable() {
+        let n = Nominal::default();
+        let origin = at(0.0, 0.0, Vector2::zeros(), Vector2::zeros());
+        assert!((stiffness_gain(&n, &origin, 0.1) - 0.1).abs() < 1e-12);
+        // Near the corner (4.2, -3.0) the cable to anchor 4 at (6.823, -4.549) spans about
+        // 1.85 m from its split point: a quarter of the gain.
+        let corner = at(4.2, -3.0, Vector2::zeros(), Vector2::zeros());
+        let g = stiffness_gain(&n, &corner, 0.1);
+        let p = n.reference_pose(4.2, -3.0);
+        let shortest = (p + n.c0[3] - n.anchors[3]).norm();
+        assert!((g - 0.1 * shortest / n.l_0).abs() < 1e-12);
+        assert!(g < 0.03 && g > 0.02, "{g}");
     }
 
     #[test]

@@ -9,7 +9,7 @@
 //! variables only, and the benchmark's 390 s is a step count (78 000 steps of 5 ms) rather than
 //! the end of its track, so it cannot be derived from the Controller's `track_duration`.
 //!
-//! Component names are those of the shipped printer system (`Coarse`, `Fine`, `Controller`);
+//! Component names are those of the shipped printer system (`Coarse`, `Fine`, `Sensors`, `Controller`);
 //! selecting a scenario for a system without them is reported as an unknown component.
 
 use std::path::{Path, PathBuf};
@@ -43,6 +43,7 @@ macro_rules! scenario {
 pub const SCENARIOS: &[Scenario] = &[
     scenario!("spiral-wind", None),
     scenario!("spiral-calm", None),
+    scenario!("ideal", None),
     scenario!("benchmark", Some(390.0)),
     scenario!("none", None),
 ];

@@ -1,6 +1,11 @@
-//! The run summary: the printer's accuracy figures (when the system has the controller's error
-//! outputs and the plant's tensions, SPEC section 7 names), plus wall time and real-time factor
-//! for any system. Accumulated on the fly, so a 78 000-step run keeps no history for it.
+//! The run summary: the printer's accuracy figures (SPEC section 7 names), plus wall time and
+//! real-time factor for any system. Accumulated on the fly, so a 78 000-step run keeps no
+//! history for it.
+//!
+//! The errors are the true ones: the plants' positions (`x_A`, `y_A`, `x_B`, `y_B`) against
+//! the controller's reference (`x_ref`, `y_ref`) at the same communication point. The
+//! controller's own `e_A` and `e_B` are what it estimates from its instruments, so they are
+//! used only in a system without the plants' positions.
 
 use std::fmt::Write as _;
 use std::time::{Duration, Instant};
@@ -124,11 +129,42 @@ impl SummaryReport {
     }
 }
 
+/// Where one error signal comes from: a point against the reference, or an output itself.
+#[derive(Debug, Clone, Copy)]
+enum Source {
+    Distance {
+        point: [(usize, usize); 2],
+        reference: [(usize, usize); 2],
+    },
+    Output((usize, usize)),
+}
+
+impl Source {
+    fn find(outputs: &[Ports], point: [&str; 2], fallback: &str) -> Option<Self> {
+        let real = |name: &str| find(outputs, |p| &p.real_names, name);
+        let pair = |[x, y]: [&str; 2]| Some([real(x)?, real(y)?]);
+        match (pair(point), pair(["x_ref", "y_ref"])) {
+            (Some(point), Some(reference)) => Some(Source::Distance { point, reference }),
+            _ => real(fallback).map(Source::Output),
+        }
+    }
+
+    fn value(&self, outputs: &[Ports]) -> f64 {
+        let get = |(s, i): (usize, usize)| outputs[s].real[i];
+        match *self {
+            Source::Distance { point, reference } => {
+                (get(point[0]) - get(reference[0])).hypot(get(point[1]) - get(reference[1]))
+            }
+            Source::Output(at) => get(at),
+        }
+    }
+}
+
 /// The observer that builds a [`SummaryReport`].
 #[derive(Debug, Default)]
 pub struct Summary {
-    e_a: Option<(usize, usize)>,
-    e_b: Option<(usize, usize)>,
+    e_a: Option<Source>,
+    e_b: Option<Source>,
     tensions: Vec<(usize, usize)>,
     slack: Option<(usize, usize)>,
     acc_a: Accumulator,
@@ -179,8 +215,8 @@ fn find(
 impl Observer for Summary {
     fn start(&mut self, _names: &[String], outputs: &[Ports]) -> std::io::Result<()> {
         self.began = Some(Instant::now());
-        self.e_a = find(outputs, |p| &p.real_names, "e_A");
-        self.e_b = find(outputs, |p| &p.real_names, "e_B");
+        self.e_a = Source::find(outputs, ["x_A", "y_A"], "e_A");
+        self.e_b = Source::find(outputs, ["x_B", "y_B"], "e_B");
         self.tensions = (1..=4)
             .filter_map(|k| find(outputs, |p| &p.real_names, &format!("tension_{k}")))
             .collect();
@@ -192,11 +228,11 @@ impl Observer for Summary {
         self.first_time.get_or_insert(time);
         self.last_time = time;
         self.points += 1;
-        if let Some((s, i)) = self.e_a {
-            self.acc_a.add(outputs[s].real[i]);
+        if let Some(e) = &self.e_a {
+            self.acc_a.add(e.value(outputs));
         }
-        if let Some((s, i)) = self.e_b {
-            self.acc_b.add(outputs[s].real[i]);
+        if let Some(e) = &self.e_b {
+            self.acc_b.add(e.value(outputs));
         }
         for &(s, i) in &self.tensions {
             self.peak_tension = self.peak_tension.max(outputs[s].real[i]);
