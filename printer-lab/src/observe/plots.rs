@@ -1,5 +1,5 @@
-//! PNG plots of a printer run: the track and the achieved path (thesis Fig. 6-1), the coarse
-//! and nozzle errors over time (Fig. 6-2, 8-2) and the cable tensions (Fig. 6-12), drawn with
+//! PNG plots of a printer run: the track and the achieved path (thesis Fig. 6-1), the true
+//! coarse and nozzle errors over time (Fig. 6-2, 8-2) and the cable tensions (Fig. 6-12), drawn with
 //! [`super::chart`] from the engine's time series of their signals. Each plot is drawn when the
 //! system has its signals (SPEC section 7 names), also after a failed run, from the points
 //! recorded up to the failure.
@@ -65,6 +65,22 @@ impl Plots {
     fn series(&self, name: &str) -> Option<&[f64]> {
         self.signals.series().channel(name)
     }
+
+    /// The true error of a point against the reference in mm (the plant's position, not the
+    /// controller's estimate), or the output `fallback` where the positions are not there.
+    fn error_mm(&self, [x, y]: [&str; 2], fallback: &str) -> Option<Vec<f64>> {
+        let pair = |a, b| Some((self.series(a)?, self.series(b)?));
+        match (pair(x, y), pair("x_ref", "y_ref")) {
+            (Some((x, y)), Some((xr, yr))) => Some(
+                (0..x.len())
+                    .map(|k| (x[k] - xr[k]).hypot(y[k] - yr[k]) * 1e3)
+                    .collect(),
+            ),
+            _ => self
+                .series(fallback)
+                .map(|v| v.iter().map(|e| e * 1e3).collect()),
+        }
+    }
 }
 
 /// A line through (x, y), if both signals are there.
@@ -127,13 +143,9 @@ impl Observer for Plots {
                 .push(plot(&self.dir, TRACK, caption, axes, track, true)?);
         }
         let time = Some(self.signals.series().time());
-        let in_mm = |name| {
-            self.series(name)
-                .map(|v| v.iter().map(|e| e * 1e3).collect::<Vec<f64>>())
-        };
         let errors: Vec<(&str, Vec<f64>)> = [
-            ("coarse error e_A", in_mm("e_A")),
-            ("nozzle error e_B", in_mm("e_B")),
+            ("coarse error e_A", self.error_mm(["x_A", "y_A"], "e_A")),
+            ("nozzle error e_B", self.error_mm(["x_B", "y_B"], "e_B")),
         ]
         .into_iter()
         .filter_map(|(l, v)| Some((l, v?)))
