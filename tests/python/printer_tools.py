@@ -3,7 +3,7 @@ but the FMUs and the project's SSP file, and read every result into the same sha
 
 - the orchestrator (`orchestrator run --ssp ... --algorithm jacobi|gauss-seidel`), from its CSV;
 - libcosim (libcosimpy), which reads the same SystemStructure.ssd itself;
-- `JacobiMaster` / `run_fmpy_master`, a master written here over fmpy's low-level `FMU2Slave`.
+- `run_fmpy_master` (with its `Slave`), a master written here over fmpy's low-level `FMU2Slave`.
 
 Results are dicts {"time": seconds, "Comp.var": array}, one row per communication point
 (t = 0 after initialization, then the end of every step), so any two can be compared column by
@@ -31,9 +31,9 @@ SSP = FMU_DIR / "printer.ssp"
 H = 0.005  # the system's communication step (the SSD's OSP annotation says the same)
 COMPONENTS = ["Coarse", "Fine", "Controller"]  # declaration order in the SSD
 
-# The spiral at 0.3 m/s with the seeded turbulence, H-infinity off (its design file does not
-# exist yet), every other controller at its default (on). Given to every tool explicitly: the
-# orchestrator's scenarios exist only in the orchestrator.
+# The spiral at 0.3 m/s with the seeded turbulence, H-infinity off (the Controller's default),
+# every other controller at its default (on). Given to every tool explicitly, the same way
+# (SSD ParameterBindings or flags), rather than as one of the printer lab's scenarios.
 PARAMS = {
     "Controller": {"trajectory": "spiral", "speed": 0.3, "enable_hinf": False},
     # Every anchor misaligned, so the Controller's anchor identification (identify_anchors, on
@@ -341,7 +341,9 @@ def common_columns(a, b):
 
 # ------------------------------------------------------- FMI cross-check folders (fmi-cross-check)
 
-FMU_OF = {"Coarse": "CoarseStage", "Fine": "FineStage", "Controller": "Controller"}
+# The printer system's components and their FMUs, from the one file that lists them.
+SYSTEM = ROOT / "systems" / "printer.ssd"
+FMU_OF = {comp: pathlib.Path(source).stem for comp, source in read_system(SYSTEM)[0].items()}
 # The rules cap every file but the FMU at 1 MB, so the references hold the outputs a user
 # checks first (pose, tensions, commands, errors) over 5 s (1001 rows, full double precision).
 CROSS_CHECK_STOP = 5.0
@@ -402,7 +404,8 @@ def write_cross_check_repo(dest, run, ssd, stop=CROSS_CHECK_STOP):
     rows = round(stop / H) + 1
     assert len(run["time"]) >= rows
     out = {}
-    for comp, model in FMU_OF.items():
+    for comp, names in REFERENCE_OUTPUTS.items():
+        model = FMU_OF[comp]
         fmu = FMU_DIR / f"{model}.fmu"
         md = read_model_description(str(fmu))
         tool, version = md.generationTool.split()
@@ -412,7 +415,6 @@ def write_cross_check_repo(dest, run, ssd, stop=CROSS_CHECK_STOP):
         (d / f"{model}_ref.opt").write_text(f"StartTime,0.0\nStopTime,{stop!r}\nStepSize,{H!r}\nRelTol,1e-06\n")
         table = jacobi_input_table(run, comp, ssd, rows)
         write_csv(d / f"{model}_in.csv", table.dtype.names, [table[n] for n in table.dtype.names])
-        names = REFERENCE_OUTPUTS[comp]
         write_csv(d / f"{model}_ref.csv", ["time", *names],
                   [np.arange(rows) * H] + [run[f"{comp}.{n}"][:rows] for n in names])
         params = PARAMS.get(comp, {})

@@ -1,11 +1,11 @@
-//! FMU state functions, status queries and the optional functions this layer refuses.
+//! The FMU state functions: get, set and free a state, and its serialized form.
 #![allow(unsafe_code)]
 
-use std::ffi::{c_char, c_int};
+use std::ffi::c_char;
 
-use super::{slice, slice_mut, with, Component, FmiBoolean, FmiStatus, FmuState, StateBox};
-use super::{ValueReference, STATE_MAGIC};
-use crate::instance::Status;
+use super::STATE_MAGIC;
+use super::{slice, with, Component, FmiStatus, FmuState, StateBox};
+use crate::instance::{Instance, Snapshot, Status};
 use crate::model::Model;
 
 /// # Safety
@@ -17,6 +17,26 @@ unsafe fn state_ref<'a, M: Model>(s: FmuState) -> Option<&'a StateBox<M>> {
     // SAFETY: per the contract s points to a StateBox<M>; the magic catches foreign pointers.
     let b = unsafe { &*(s as *const StateBox<M>) };
     (b.magic == STATE_MAGIC).then_some(b)
+}
+
+/// Stores `snapshot` in `*state`: over the state there if it is one of this FMU's, else in a
+/// new one.
+///
+/// # Safety
+/// `state` is writable; `*state` is null or a state made by this module for model `M`.
+unsafe fn put<M: Model>(state: *mut FmuState, snapshot: Snapshot<M>) {
+    // SAFETY: per this function's contract.
+    unsafe {
+        if state_ref::<M>(*state).is_some() {
+            (*(*state as *mut StateBox<M>)).snapshot = snapshot;
+        } else {
+            let b = Box::new(StateBox {
+                magic: STATE_MAGIC,
+                snapshot,
+            });
+            *state = Box::into_raw(b) as FmuState;
+        }
+    }
 }
 
 /// `fmi2GetFMUstate`: a new state, or the given one overwritten.
@@ -37,21 +57,12 @@ pub unsafe extern "C" fn get_fmu_state<M: Model>(c: Component, state: *mut FmuSt
                 Ok(s) => s,
                 Err(s) => return s,
             };
-            let old = *state;
-            if !old.is_null() {
-                if state_ref::<M>(old).is_none() {
-                    return comp
-                        .instance
-                        .error("fmi2GetFMUstate: not a state of this FMU");
-                }
-                (*(old as *mut StateBox<M>)).snapshot = snapshot;
-            } else {
-                let b = Box::new(StateBox {
-                    magic: STATE_MAGIC,
-                    snapshot,
-                });
-                *state = Box::into_raw(b) as FmuState;
+            if !(*state).is_null() && state_ref::<M>(*state).is_none() {
+                return comp
+                    .instance
+                    .error("fmi2GetFMUstate: not a state of this FMU");
             }
+            put(state, snapshot);
             Status::Ok
         })
     }
@@ -101,6 +112,23 @@ pub unsafe extern "C" fn free_fmu_state<M: Model>(c: Component, state: *mut FmuS
     }
 }
 
+/// The serialized bytes of `state` for function `f`, after the state check; `why` is logged
+/// when `state` is `None`.
+fn serialized<M: Model>(
+    i: &mut Instance<M>,
+    f: &str,
+    state: Option<&StateBox<M>>,
+    why: &str,
+) -> Result<Vec<u8>, Status> {
+    if !i.allowed(f) {
+        return Err(Status::Error);
+    }
+    match state {
+        Some(b) => i.serialize(&b.snapshot),
+        None => Err(i.error(&format!("{f}: {why}"))),
+    }
+}
+
 /// `fmi2SerializedFMUstateSize`.
 ///
 /// # Safety
@@ -114,14 +142,8 @@ pub unsafe extern "C" fn serialized_fmu_state_size<M: Model>(
     // SAFETY: per the FMI contract.
     unsafe {
         with::<M>(c, f, |comp| {
-            let i = &mut comp.instance;
-            if !i.allowed(f) {
-                return Status::Error;
-            }
-            let (Some(b), false) = (state_ref::<M>(state), size.is_null()) else {
-                return i.error("fmi2SerializedFMUstateSize: invalid state or size pointer");
-            };
-            match i.serialize(&b.snapshot) {
+            let b = state_ref::<M>(state).filter(|_| !size.is_null());
+            match serialized(&mut comp.instance, f, b, "invalid state or size pointer") {
                 Ok(bytes) => {
                     *size = bytes.len();
                     Status::Ok
@@ -147,13 +169,7 @@ pub unsafe extern "C" fn serialize_fmu_state<M: Model>(
     unsafe {
         with::<M>(c, f, |comp| {
             let i = &mut comp.instance;
-            if !i.allowed(f) {
-                return Status::Error;
-            }
-            let Some(b) = state_ref::<M>(state) else {
-                return i.error("fmi2SerializeFMUstate: not a state of this FMU");
-            };
-            let data = match i.serialize(&b.snapshot) {
+            let data = match serialized(i, f, state_ref::<M>(state), "not a state of this FMU") {
                 Ok(d) => d,
                 Err(s) => return s,
             };
@@ -164,7 +180,7 @@ pub unsafe extern "C" fn serialize_fmu_state<M: Model>(
                 );
                 return i.error(&msg);
             }
-            let Some(out) = slice_mut(i, f, "serializedState", bytes as *mut u8, size) else {
+            let Some(out) = slice(i, f, "serializedState", bytes as *mut u8, size) else {
                 return Status::Error;
             };
             out.copy_from_slice(&data);
@@ -198,194 +214,7 @@ pub unsafe extern "C" fn deserialize_fmu_state<M: Model>(
                 Ok(s) => s,
                 Err(s) => return s,
             };
-            if !(*state).is_null() && state_ref::<M>(*state).is_some() {
-                (*(*state as *mut StateBox<M>)).snapshot = snapshot;
-            } else {
-                let b = Box::new(StateBox {
-                    magic: STATE_MAGIC,
-                    snapshot,
-                });
-                *state = Box::into_raw(b) as FmuState;
-            }
-            Status::Ok
-        })
-    }
-}
-
-/// Logs that optional function `f` is not supported (`fmi2Error`), after the state check.
-///
-/// # Safety
-/// `c` per the FMI contract.
-unsafe fn unsupported<M: Model>(c: Component, f: &str, why: &str) -> FmiStatus {
-    // SAFETY: per the FMI contract.
-    unsafe {
-        with::<M>(c, f, |comp| {
-            if comp.instance.allowed(f) {
-                comp.instance.error(&format!("{f}: not supported: {why}"));
-            }
-            Status::Error
-        })
-    }
-}
-
-/// `fmi2GetDirectionalDerivative`: not provided (`providesDirectionalDerivative="false"`).
-///
-/// # Safety
-/// FMI 2.0 arguments.
-pub unsafe extern "C" fn get_directional_derivative<M: Model>(
-    c: Component,
-    _unknown: *const ValueReference,
-    _n_unknown: usize,
-    _known: *const ValueReference,
-    _n_known: usize,
-    _dv_known: *const f64,
-    _dv_unknown: *mut f64,
-) -> FmiStatus {
-    let why = "providesDirectionalDerivative is false";
-    // SAFETY: per the FMI contract.
-    unsafe { unsupported::<M>(c, "fmi2GetDirectionalDerivative", why) }
-}
-
-/// `fmi2SetRealInputDerivatives`: inputs are held constant over a step.
-///
-/// # Safety
-/// FMI 2.0 arguments.
-pub unsafe extern "C" fn set_real_input_derivatives<M: Model>(
-    c: Component,
-    _vr: *const ValueReference,
-    _n: usize,
-    _order: *const c_int,
-    _value: *const f64,
-) -> FmiStatus {
-    let why = "canInterpolateInputs is false";
-    // SAFETY: per the FMI contract.
-    unsafe { unsupported::<M>(c, "fmi2SetRealInputDerivatives", why) }
-}
-
-/// `fmi2GetRealOutputDerivatives`: not provided (`maxOutputDerivativeOrder="0"`).
-///
-/// # Safety
-/// FMI 2.0 arguments.
-pub unsafe extern "C" fn get_real_output_derivatives<M: Model>(
-    c: Component,
-    _vr: *const ValueReference,
-    _n: usize,
-    _order: *const c_int,
-    _value: *mut f64,
-) -> FmiStatus {
-    let why = "maxOutputDerivativeOrder is 0";
-    // SAFETY: per the FMI contract.
-    unsafe { unsupported::<M>(c, "fmi2GetRealOutputDerivatives", why) }
-}
-
-/// `fmi2CancelStep`: steps are synchronous, so there is never one to cancel.
-///
-/// # Safety
-/// `c` per the FMI contract.
-pub unsafe extern "C" fn cancel_step<M: Model>(c: Component) -> FmiStatus {
-    // SAFETY: per the FMI contract.
-    unsafe { unsupported::<M>(c, "fmi2CancelStep", "fmi2DoStep never returns fmi2Pending") }
-}
-
-/// `fmi2GetStatus`: only meaningful after fmi2Pending, which this layer never returns.
-///
-/// # Safety
-/// FMI 2.0 arguments.
-pub unsafe extern "C" fn get_status<M: Model>(
-    c: Component,
-    _k: c_int,
-    _v: *mut c_int,
-) -> FmiStatus {
-    // SAFETY: per the FMI contract.
-    unsafe { unsupported::<M>(c, "fmi2GetStatus", "fmi2DoStep never returns fmi2Pending") }
-}
-
-/// `fmi2GetIntegerStatus`: FMI 2.0 defines no integer status kind.
-///
-/// # Safety
-/// FMI 2.0 arguments.
-pub unsafe extern "C" fn get_integer_status<M: Model>(
-    c: Component,
-    _k: c_int,
-    _v: *mut c_int,
-) -> FmiStatus {
-    // SAFETY: per the FMI contract.
-    unsafe { unsupported::<M>(c, "fmi2GetIntegerStatus", "no integer status is defined") }
-}
-
-/// `fmi2GetStringStatus`: only fmi2PendingStatus exists, and steps never pend.
-///
-/// # Safety
-/// FMI 2.0 arguments.
-pub unsafe extern "C" fn get_string_status<M: Model>(
-    c: Component,
-    _k: c_int,
-    _v: *mut *const c_char,
-) -> FmiStatus {
-    // SAFETY: per the FMI contract.
-    unsafe {
-        unsupported::<M>(
-            c,
-            "fmi2GetStringStatus",
-            "fmi2DoStep never returns fmi2Pending",
-        )
-    }
-}
-
-const LAST_SUCCESSFUL_TIME: c_int = 2;
-const TERMINATED: c_int = 3;
-
-/// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` is the current communication point.
-///
-/// # Safety
-/// `value` is writable.
-pub unsafe extern "C" fn get_real_status<M: Model>(
-    c: Component,
-    kind: c_int,
-    value: *mut f64,
-) -> FmiStatus {
-    let f = "fmi2GetRealStatus";
-    // SAFETY: per the FMI contract.
-    unsafe {
-        with::<M>(c, f, |comp| {
-            let i = &mut comp.instance;
-            if !i.allowed(f) {
-                return Status::Error;
-            }
-            if kind != LAST_SUCCESSFUL_TIME || value.is_null() {
-                return i.error(&format!(
-                    "{f}: status kind {kind} or its pointer is invalid"
-                ));
-            }
-            *value = i.time();
-            Status::Ok
-        })
-    }
-}
-
-/// `fmi2GetBooleanStatus`: `fmi2Terminated` is always false (the model never ends a run).
-///
-/// # Safety
-/// `value` is writable.
-pub unsafe extern "C" fn get_boolean_status<M: Model>(
-    c: Component,
-    kind: c_int,
-    value: *mut FmiBoolean,
-) -> FmiStatus {
-    let f = "fmi2GetBooleanStatus";
-    // SAFETY: per the FMI contract.
-    unsafe {
-        with::<M>(c, f, |comp| {
-            let i = &mut comp.instance;
-            if !i.allowed(f) {
-                return Status::Error;
-            }
-            if kind != TERMINATED || value.is_null() {
-                return i.error(&format!(
-                    "{f}: status kind {kind} or its pointer is invalid"
-                ));
-            }
-            *value = 0;
+            put(state, snapshot);
             Status::Ok
         })
     }
