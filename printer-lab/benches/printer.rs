@@ -7,7 +7,7 @@
 //! - (a) the packaged FMUs of `printer.ssp` (unzipped and dlopened once, before timing)
 //!   through the engine's `Execution`: C ABI and master, what `orchestrator run` does without
 //!   its CSV, plots and summary;
-//! - (b) the same three models as in-process fmi-export instances given to the same
+//! - (b) the same four models as in-process fmi-export instances given to the same
 //!   `Execution` in place of the FMUs, through the same master;
 //! - (c) the same instances stepped by a hand-wired Gauss-Seidel loop: same connections
 //!   (resolved by name from the same file), same parameters in the same order, same steps, no
@@ -43,13 +43,14 @@ use fmi_export::{Causality, Instance, MemorySink, Model, Status, VarType};
 use fmu_coarse::CoarseStage;
 use fmu_controller::Controller;
 use fmu_fine::FineStage;
+use fmu_sensors::Sensors;
 use in_process::InProcess;
 
 /// Timed runs of each variant; the figures are their medians.
 const REPETITIONS: usize = 7;
 
 /// The hand-wired loop's fixed order; checked against the master's evaluation order.
-const ORDER: [&str; 3] = ["Coarse", "Fine", "Controller"];
+const ORDER: [&str; 4] = ["Coarse", "Fine", "Sensors", "Controller"];
 
 /// The system loaded once (its FMUs unzipped and dlopened), and what the CLI would add to it.
 struct Bench {
@@ -217,6 +218,7 @@ fn in_process_slaves(sys: &Bench) -> Vec<(String, Box<dyn Slave>)> {
             let slave: Box<dyn Slave> = match name {
                 "Coarse" => Box::new(InProcess::<CoarseStage>::new(name)),
                 "Fine" => Box::new(InProcess::<FineStage>::new(name)),
+                "Sensors" => Box::new(InProcess::<Sensors>::new(name)),
                 "Controller" => Box::new(InProcess::<Controller>::new(name)),
                 other => panic!("component {other} is not part of the printer system"),
             };
@@ -436,10 +438,11 @@ impl<M: Model> Node<M> {
     }
 }
 
-/// (c): the three instances and their connected outputs, indexed as [`ORDER`].
+/// (c): the four instances and their connected outputs, indexed as [`ORDER`].
 struct Direct {
     coarse: Node<CoarseStage>,
     fine: Node<FineStage>,
+    sensors: Node<Sensors>,
     controller: Node<Controller>,
     outputs: Vec<Vec<f64>>,
 }
@@ -450,7 +453,8 @@ impl Direct {
         let mut d = Direct {
             coarse: Node::new(ORDER[0]),
             fine: Node::new(ORDER[1]),
-            controller: Node::new(ORDER[2]),
+            sensors: Node::new(ORDER[2]),
+            controller: Node::new(ORDER[3]),
             outputs: Vec::new(),
         };
         let index = |name: &str| {
@@ -489,6 +493,7 @@ impl Direct {
         match i {
             0 => (&mut self.coarse.wiring, self.coarse.instance.table()),
             1 => (&mut self.fine.wiring, self.fine.instance.table()),
+            2 => (&mut self.sensors.wiring, self.sensors.instance.table()),
             _ => (
                 &mut self.controller.wiring,
                 self.controller.instance.table(),
@@ -501,10 +506,12 @@ impl Direct {
     fn initialize(&mut self, sys: &Plan) {
         self.coarse.setup(sys);
         self.fine.setup(sys);
+        self.sensors.setup(sys);
         self.controller.setup(sys);
         let enter = "enter_initialization_mode";
         self.coarse.call(enter, |i| i.enter_initialization_mode());
         self.fine.call(enter, |i| i.enter_initialization_mode());
+        self.sensors.call(enter, |i| i.enter_initialization_mode());
         self.controller
             .call(enter, |i| i.enter_initialization_mode());
         let o = &mut self.outputs;
@@ -513,16 +520,20 @@ impl Direct {
             self.coarse.get_outputs(&mut o[0]);
             self.fine.set_inputs(o);
             self.fine.get_outputs(&mut o[1]);
+            self.sensors.set_inputs(o);
+            self.sensors.get_outputs(&mut o[2]);
             self.controller.set_inputs(o);
-            self.controller.get_outputs(&mut o[2]);
+            self.controller.get_outputs(&mut o[3]);
         }
         let exit = "exit_initialization_mode";
         self.coarse.call(exit, |i| i.exit_initialization_mode());
         self.fine.call(exit, |i| i.exit_initialization_mode());
+        self.sensors.call(exit, |i| i.exit_initialization_mode());
         self.controller.call(exit, |i| i.exit_initialization_mode());
         self.coarse.get_outputs(&mut o[0]);
         self.fine.get_outputs(&mut o[1]);
-        self.controller.get_outputs(&mut o[2]);
+        self.sensors.get_outputs(&mut o[2]);
+        self.controller.get_outputs(&mut o[3]);
     }
 
     /// Every output of every model, in the master's layout.
@@ -530,6 +541,7 @@ impl Direct {
         vec![
             self.coarse.read_all(),
             self.fine.read_all(),
+            self.sensors.read_all(),
             self.controller.read_all(),
         ]
     }
@@ -540,7 +552,7 @@ impl Direct {
         mut self,
         sys: &Plan,
         mut checksum: Option<&mut Checksum>,
-        split: &mut [Duration; 3],
+        split: &mut [Duration; 4],
     ) -> Outcome {
         let Experiment {
             start, stop, step, ..
@@ -564,7 +576,8 @@ impl Direct {
                 None => {
                     self.coarse.step(t, step, o, 0);
                     self.fine.step(t, step, o, 1);
-                    self.controller.step(t, step, o, 2);
+                    self.sensors.step(t, step, o, 2);
+                    self.controller.step(t, step, o, 3);
                 }
                 Some(c) => {
                     let t0 = Instant::now();
@@ -572,10 +585,13 @@ impl Direct {
                     let t1 = Instant::now();
                     self.fine.step(t, step, o, 1);
                     let t2 = Instant::now();
-                    self.controller.step(t, step, o, 2);
+                    self.sensors.step(t, step, o, 2);
+                    let t3 = Instant::now();
+                    self.controller.step(t, step, o, 3);
                     split[0] += t1 - t0;
                     split[1] += t2 - t1;
-                    split[2] += t2.elapsed();
+                    split[2] += t3 - t2;
+                    split[3] += t3.elapsed();
                     let all = self.read_all();
                     c.record(start + (k + 1) as f64 / rate, &all)
                         .expect("in memory");
@@ -584,6 +600,7 @@ impl Direct {
         }
         self.coarse.call("terminate", |i| i.terminate());
         self.fine.call("terminate", |i| i.terminate());
+        self.sensors.call("terminate", |i| i.terminate());
         self.controller.call("terminate", |i| i.terminate());
         let times = clock.read();
         Outcome {
@@ -637,6 +654,7 @@ fn main() {
         let linked = match name {
             "Coarse" => linked_guid::<CoarseStage>(),
             "Fine" => linked_guid::<FineStage>(),
+            "Sensors" => linked_guid::<Sensors>(),
             "Controller" => linked_guid::<Controller>(),
             other => panic!("component {other} is not part of the printer system"),
         };
@@ -661,7 +679,7 @@ fn main() {
     );
     let ra = through_master(&sys, Vec::new(), &mut [&mut ca]);
     let rb = through_master(&sys, in_process_slaves(&sys), &mut [&mut cb]);
-    let mut split = [Duration::ZERO; 3];
+    let mut split = [Duration::ZERO; 4];
     let rc = Direct::new(&plan).run(&plan, Some(&mut cc), &mut split);
     same_trajectory("(a) FMUs vs (b) in-process", &ca, &cb, plan.experiment.step);
     same_trajectory("(a) FMUs vs (c) direct", &ca, &cc, plan.experiment.step);
@@ -673,10 +691,11 @@ fn main() {
     );
     let us = |d: Duration| d.as_secs_f64() / steps * 1e6;
     println!(
-        "per model, hand-wired run: Coarse {:.2} us, Fine {:.2} us, Controller {:.2} us per step",
+        "per model, hand-wired run: Coarse {:.2} us, Fine {:.2} us, Sensors {:.2} us, Controller {:.2} us per step",
         us(split[0]),
         us(split[1]),
-        us(split[2])
+        us(split[2]),
+        us(split[3])
     );
 
     // Interleaved, so that a change of load hits all three alike.
