@@ -1,10 +1,14 @@
 //! The printer's controller: what the 5 ms loop computes from the plants' outputs.
 //!
-//! In the plant-controller loop this crate sits between the two plant FMUs (coarse cable robot,
-//! fine Stewart-Gough platform) and feeds their torque and force inputs (SPEC 4). Its parts:
+//! In the plant-controller loop this crate sits after the instruments (the Sensors FMU, which
+//! measures the coarse cable robot and the fine Stewart-Gough platform) and feeds the plants'
+//! torque and force inputs (SPEC 4). It is a sampled controller: it reads the instruments' frame
+//! at the start of each step and its commands act from the next. Its parts:
 //! - [`trajectory`]: the four printing tracks of thesis 4-6 (SPEC 4), sampled at any instant
 //!   with exact position, velocity and acceleration;
 //! - [`nominal`]: the plant as the controller knows it (nominal geometry, SPEC 2.5);
+//! - [`estimate`]: the plant's pose, rates and drum angles estimated from the instruments'
+//!   time-stamped readings, predicted over their latency to the instant the commands act;
 //! - [`anchors`]: the online identification of the anchors (the answer to misalignment);
 //! - [`pretension`]: the tension distribution (4-3)-(4-9) that keeps every cable taut;
 //! - [`feedforward`]: the semi feed-forward (5-72)-(5-76);
