@@ -1,4 +1,4 @@
-//! The printer's controller: what the 5 ms loop computes from the plants' outputs.
+//! The printer's controller: what the 5 ms loop computes from the instruments' readings.
 //!
 //! In the plant-controller loop this crate sits after the instruments (the Sensors FMU, which
 //! measures the coarse cable robot and the fine Stewart-Gough platform) and feeds the plants'
