@@ -16,6 +16,7 @@ use serde::{Deserialize, Serialize};
 use crate::vars::GeometryParams;
 
 /// Every parameter of the fine plant. Units: m, rad, kg, kg m^2, N s/m, m/s^2, s.
+#[rustfmt::skip::attributes(fmi)]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Variables)]
 #[fmi(parameter)]
 pub struct Params {
@@ -28,27 +29,13 @@ pub struct Params {
     #[fmi(name = "m_B", unit = "kg", description = "plate mass")]
     pub m_b: f64,
     /// Plate principal inertias about its X_B, Y_B, Z_B axes, 1 kg m^2 each (Table 4-6).
-    #[fmi(
-        names = ["I_Bx", "I_By", "I_Bz"],
-        unit = "kg.m2",
-        descriptions = [
-            "plate inertia about X_B",
-            "plate inertia about Y_B",
-            "plate inertia about Z_B",
-        ]
-    )]
+    #[fmi(names = ["I_Bx", "I_By", "I_Bz"], unit = "kg.m2", descriptions = ["plate inertia about X_B", "plate inertia about Y_B", "plate inertia about Z_B"])]
     pub i_b: [f64; 3],
     /// Mass of a leg's fixed part m_1, 0.7 kg (Table 4-4).
-    #[fmi(
-        unit = "kg",
-        description = "mass of a leg's fixed part, at l_1/2 from the base point"
-    )]
+    #[fmi(unit = "kg", description = "mass of a leg's fixed part, at l_1/2 from the base point")]
     pub m_1: f64,
     /// Mass of a leg's moving part m_2, 0.3 kg.
-    #[fmi(
-        unit = "kg",
-        description = "mass of a leg's moving part, at l_2/2 from the plate point"
-    )]
+    #[fmi(unit = "kg", description = "mass of a leg's moving part, at l_2/2 from the plate point")]
     pub m_2: f64,
     /// Length of the fixed part l_1, 0.3 m; its mass sits at l_1/2 from A_i.
     #[fmi(unit = "m", description = "length of a leg's fixed part")]
@@ -57,10 +44,7 @@ pub struct Params {
     #[fmi(unit = "m", description = "length of a leg's moving part")]
     pub l_2: f64,
     /// Leg damping f_p on the leg's length rate, 50 N s/m.
-    #[fmi(
-        unit = "N.s/m",
-        description = "leg damping on the leg's extension rate"
-    )]
+    #[fmi(unit = "N.s/m", description = "leg damping on the leg's extension rate")]
     pub f_p: f64,
     /// Gravity, 9.81 m/s^2.
     #[fmi(unit = "m/s2", description = "gravity")]
@@ -75,16 +59,10 @@ pub struct Params {
     #[fmi(unit = "s", description = "longest internal RK4 step")]
     pub max_substep: f64,
     /// Largest force a leg's motor delivers (N); 1e30 for none.
-    #[fmi(
-        unit = "N",
-        description = "leg force limit (the leg motor's peak force; fmu-fine/README.md names the class)"
-    )]
+    #[fmi(unit = "N", description = "leg force limit (the leg motor's peak force; fmu-fine/README.md names the class)")]
     pub leg_f_max: f64,
     /// Time constant of a leg force's lag behind its command (s); 0 for none.
-    #[fmi(
-        unit = "s",
-        description = "leg motor current-loop lag: delivered force follows the command as a first-order lag"
-    )]
+    #[fmi(unit = "s", description = "leg motor current-loop lag: delivered force follows the command as a first-order lag")]
     pub leg_time_constant: f64,
 }
 

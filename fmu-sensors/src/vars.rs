@@ -13,6 +13,7 @@ use printer_physics::interface::{
 };
 
 /// The inputs: what the instruments measure.
+#[rustfmt::skip::attributes(fmi)]
 #[derive(Clone, Copy, Debug, PartialEq, Variables)]
 #[fmi(input)]
 pub struct Inputs {
@@ -20,31 +21,19 @@ pub struct Inputs {
     #[fmi(table = UNIT_POSE)]
     pub unit: [f64; 6],
     /// The coarse plant's clock.
-    #[fmi(
-        name = "time_A",
-        unit = "s",
-        description = "the coarse plant's clock: the time its outputs hold at"
-    )]
+    #[fmi(name = "time_A", unit = "s", description = "the coarse plant's clock: the time its outputs hold at")]
     pub clock_a: f64,
     /// Drum angles, what the encoders count.
     #[fmi(name = "phi_m", unit = "rad", description = "drum {i} angle")]
     pub drum: [f64; 4],
     /// Cable tensions at the drums, what the load cells weigh.
-    #[fmi(
-        name = "tension",
-        unit = "N",
-        description = "cable {i} tension at its drum"
-    )]
+    #[fmi(name = "tension", unit = "N", description = "cable {i} tension at its drum")]
     pub tension: [f64; 4],
     /// The plate's pose, the target of the platform's tracker.
     #[fmi(table = PLATE_POSE)]
     pub plate: [f64; 6],
     /// The fine plant's clock.
-    #[fmi(
-        name = "time_B",
-        unit = "s",
-        description = "the fine plant's clock: the time its outputs hold at"
-    )]
+    #[fmi(name = "time_B", unit = "s", description = "the fine plant's clock: the time its outputs hold at")]
     pub clock_b: f64,
 }
 
@@ -65,6 +54,7 @@ impl Default for Inputs {
 }
 
 /// The outputs: what the instruments report.
+#[rustfmt::skip::attributes(fmi)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Variables)]
 #[fmi(output)]
 pub struct Outputs {
@@ -99,10 +89,6 @@ pub struct Outputs {
     #[fmi(name = "loadcell_stamp", unit = "s", description = "time the load cells' sample shown was taken", depends = ["tension", "time_A"])]
     pub tension_stamp: f64,
     /// This FMU's time when it showed these readings (s).
-    #[fmi(
-        name = "frame_time",
-        unit = "s",
-        description = "the time these readings are shown at: a controller that samples at t uses the frame of t"
-    )]
+    #[fmi(name = "frame_time", unit = "s", description = "the time these readings are shown at: a controller that samples at t uses the frame of t")]
     pub frame_time: f64,
 }
