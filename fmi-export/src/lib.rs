@@ -95,7 +95,9 @@ pub use declare::{Declare, DeclareError};
 pub use fields::{ByName, Choice, Handles, Kind, Spec, VarError, Variables, Via};
 pub use fmi_derive::Variables;
 pub use instance::{Instance, Snapshot, Status};
-pub use model::{Context, LogLevel, LogSink, MemorySink, Model, ModelError, ModelInfo, Severity};
+pub use model::{
+    Context, LogLevel, LogSink, MemorySink, Model, ModelError, ModelInfo, Outcome, Severity,
+};
 pub use rules::Mode;
 pub use values::Values;
 pub use variable::{

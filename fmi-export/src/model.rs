@@ -37,6 +37,24 @@ pub struct ModelInfo {
     pub default_step: f64,
 }
 
+impl ModelInfo {
+    /// A co-simulation model of that name (also its identifier) with the project's default
+    /// experiment: 10 s at the 5 ms communication step.
+    pub const fn new(name: &'static str, version: &'static str, description: &'static str) -> Self {
+        ModelInfo {
+            model_name: name,
+            model_identifier: name,
+            description,
+            version,
+            default_stop_time: 10.0,
+            default_step: 0.005,
+        }
+    }
+}
+
+/// What a model's calls return: done, or why not.
+pub type Outcome = Result<(), ModelError>;
+
 /// A model that the layer can export as an FMI 2.0 co-simulation FMU.
 ///
 /// `Clone + Serialize + DeserializeOwned` give FMU-state snapshots and their serialized form:
@@ -49,18 +67,13 @@ pub trait Model: Clone + Send + Serialize + DeserializeOwned + 'static {
     fn declare(d: &mut Declare) -> Self;
 
     /// Validates the parameters in `v` and computes the consistent initial state.
-    fn initialize(
-        &mut self,
-        start_time: f64,
-        v: &mut Values,
-        cx: &mut Context,
-    ) -> Result<(), ModelError>;
+    fn initialize(&mut self, start_time: f64, v: &mut Values, cx: &mut Context) -> Outcome;
 
     /// Writes the outputs and other calculated variables from the state and the inputs.
-    fn outputs(&mut self, time: f64, v: &mut Values, cx: &mut Context) -> Result<(), ModelError>;
+    fn outputs(&mut self, time: f64, v: &mut Values, cx: &mut Context) -> Outcome;
 
     /// Advances the state from `t` to `t + h` with the inputs in `v`.
-    fn step(&mut self, t: f64, h: f64, v: &mut Values, cx: &mut Context) -> Result<(), ModelError>;
+    fn step(&mut self, t: f64, h: f64, v: &mut Values, cx: &mut Context) -> Outcome;
 }
 
 /// How bad a model's failure is, mapped onto `fmi2Error` / `fmi2Fatal`.

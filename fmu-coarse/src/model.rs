@@ -8,7 +8,7 @@
 //! event (on entering; a cable that is taut again re-arms its warning); the slack cable carries
 //! no force and the simulation goes on.
 
-use fmi_export::{Context, Declare, Model, ModelError, ModelInfo, Values};
+use fmi_export::{Context, Declare, Model, ModelError, ModelInfo, Outcome, Values};
 use serde::{Deserialize, Serialize};
 
 use printer_physics::catenary;
@@ -81,14 +81,11 @@ impl CoarseStage {
 }
 
 impl Model for CoarseStage {
-    const INFO: ModelInfo = ModelInfo {
-        model_name: "CoarseStage",
-        model_identifier: "CoarseStage",
-        description: "Coarse stage of the dual-stage 3D concrete printer: printing unit on a crane and four sagging cables wound on torque-driven drums, with wind, misalignment and support deflection (thesis 3-3, 4-4)",
-        version: env!("CARGO_PKG_VERSION"),
-        default_stop_time: 10.0,
-        default_step: 0.005,
-    };
+    const INFO: ModelInfo = ModelInfo::new(
+        "CoarseStage",
+        env!("CARGO_PKG_VERSION"),
+        "Coarse stage of the dual-stage 3D concrete printer: printing unit on a crane and four sagging cables wound on torque-driven drums, with wind, misalignment and support deflection (thesis 3-3, 4-4)",
+    );
 
     fn declare(d: &mut Declare) -> Self {
         CoarseStage {
@@ -100,12 +97,7 @@ impl Model for CoarseStage {
         }
     }
 
-    fn initialize(
-        &mut self,
-        start_time: f64,
-        v: &mut Values,
-        _cx: &mut Context,
-    ) -> Result<(), ModelError> {
+    fn initialize(&mut self, start_time: f64, v: &mut Values, _cx: &mut Context) -> Outcome {
         self.run = None;
         let params = v.read(&self.params)?;
         let s = setup(&params).map_err(|e| match e {
@@ -142,7 +134,7 @@ impl Model for CoarseStage {
         Ok(())
     }
 
-    fn outputs(&mut self, time: f64, v: &mut Values, _cx: &mut Context) -> Result<(), ModelError> {
+    fn outputs(&mut self, time: f64, v: &mut Values, _cx: &mut Context) -> Outcome {
         let u = v.read(&self.inputs)?;
         let run = self
             .run
@@ -192,13 +184,7 @@ impl Model for CoarseStage {
         Ok(())
     }
 
-    fn step(
-        &mut self,
-        time: f64,
-        h: f64,
-        v: &mut Values,
-        cx: &mut Context,
-    ) -> Result<(), ModelError> {
+    fn step(&mut self, time: f64, h: f64, v: &mut Values, cx: &mut Context) -> Outcome {
         self.run()?;
         let u = v.read(&self.inputs)?;
         let tau = u.tau;

@@ -5,7 +5,7 @@
 //! of those points over the last communication step (zero on the first step; constant within
 //! the step: the FMU sees poses only), and integrates the plate with the leg forces held.
 
-use fmi_export::{Context, Declare, Model, ModelError, ModelInfo, Values};
+use fmi_export::{Context, Declare, Model, ModelError, ModelInfo, Outcome, Values};
 use nalgebra::{Vector3, Vector6};
 use printer_physics::platform::{base_points, nominal_plate_pose, relative_pose, BasePose};
 use printer_physics::platform_dynamics::{leg_rates, legs, Base};
@@ -51,15 +51,12 @@ fn base(u: &Inputs) -> BasePose {
 }
 
 impl Model for FineStage {
-    const INFO: ModelInfo = ModelInfo {
-        model_name: "FineStage",
-        model_identifier: "FineStage",
-        description: "Fine stage of the dual-stage 3D concrete printer: a six-legged Stewart-Gough \
+    const INFO: ModelInfo = ModelInfo::new(
+        "FineStage",
+        env!("CARGO_PKG_VERSION"),
+        "Fine stage of the dual-stage 3D concrete printer: a six-legged Stewart-Gough \
                       platform under the printing unit, force-controlled legs, plate B carries the nozzle",
-        version: env!("CARGO_PKG_VERSION"),
-        default_stop_time: 10.0,
-        default_step: 0.005,
-    };
+    );
 
     fn declare(d: &mut Declare) -> Self {
         FineStage {
@@ -77,12 +74,7 @@ impl Model for FineStage {
         }
     }
 
-    fn initialize(
-        &mut self,
-        _start: f64,
-        v: &mut Values,
-        _cx: &mut Context,
-    ) -> Result<(), ModelError> {
+    fn initialize(&mut self, _start: f64, v: &mut Values, _cx: &mut Context) -> Outcome {
         let params = v.read(&self.params_ref)?;
         params
             .validate()
@@ -99,7 +91,7 @@ impl Model for FineStage {
         Ok(())
     }
 
-    fn outputs(&mut self, time: f64, v: &mut Values, _cx: &mut Context) -> Result<(), ModelError> {
+    fn outputs(&mut self, time: f64, v: &mut Values, _cx: &mut Context) -> Outcome {
         let geometry = &self.params.geometry;
         let pose = base(&v.read(&self.inputs)?);
         let a = base_points(geometry, &pose);
@@ -126,13 +118,7 @@ impl Model for FineStage {
         Ok(())
     }
 
-    fn step(
-        &mut self,
-        time: f64,
-        h: f64,
-        v: &mut Values,
-        cx: &mut Context,
-    ) -> Result<(), ModelError> {
+    fn step(&mut self, time: f64, h: f64, v: &mut Values, cx: &mut Context) -> Outcome {
         let u = v.read(&self.inputs)?;
         let geometry = &self.params.geometry;
         let pose = base(&u);

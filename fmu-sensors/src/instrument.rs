@@ -54,6 +54,18 @@ pub struct Timing {
     pub dropout_length: u32,
 }
 
+impl Timing {
+    /// Samples at `rate` (Hz) arriving `latency` (s) later, none lost.
+    pub fn every(rate: f64, latency: f64) -> Self {
+        Timing {
+            rate,
+            latency,
+            dropout: 0.0,
+            dropout_length: 1,
+        }
+    }
+}
+
 /// The sample an instrument shows.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 struct Shown {
@@ -232,12 +244,7 @@ mod tests {
     const H: f64 = 0.005;
 
     fn timing(rate: f64, latency: f64) -> Timing {
-        Timing {
-            rate,
-            latency,
-            dropout: 0.0,
-            dropout_length: 1,
-        }
+        Timing::every(rate, latency)
     }
 
     fn exact() -> ComponentError {

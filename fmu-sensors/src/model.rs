@@ -11,7 +11,7 @@
 //! The readings are computed when the outputs are read, from the history recorded at every
 //! set of inputs; a step only records. With `ideal` every output is its input.
 
-use fmi_export::{Context, Declare, Model, ModelError, ModelInfo, Values};
+use fmi_export::{Context, Declare, Model, ModelError, ModelInfo, Outcome, Values};
 use serde::{Deserialize, Serialize};
 
 use crate::instrument::{ComponentError, Instrument, Timing};
@@ -49,15 +49,6 @@ enum Channel {
     LoadCells = 4,
 }
 
-fn timing(rate: f64, latency: f64) -> Timing {
-    Timing {
-        rate,
-        latency,
-        dropout: 0.0,
-        dropout_length: 1,
-    }
-}
-
 impl Run {
     fn new(p: &Params, t0: f64) -> Self {
         let instrument = |timing: Timing, errors: Vec<ComponentError>, channel: Channel| {
@@ -73,7 +64,7 @@ impl Run {
         let tracker = Timing {
             dropout: p.tracker_dropout,
             dropout_length: p.tracker_dropout_length as u32,
-            ..timing(p.tracker_rate, p.tracker_latency)
+            ..Timing::every(p.tracker_rate, p.tracker_latency)
         };
         let encoder = ComponentError {
             noise: 0.0,
@@ -90,12 +81,12 @@ impl Run {
             unit: instrument(tracker, pose(), Channel::UnitTracker),
             plate: instrument(tracker, pose(), Channel::PlateTracker),
             drums: instrument(
-                timing(p.encoder_rate, p.encoder_latency),
+                Timing::every(p.encoder_rate, p.encoder_latency),
                 vec![encoder; 4],
                 Channel::Encoders,
             ),
             cells: instrument(
-                timing(p.loadcell_rate, p.loadcell_latency),
+                Timing::every(p.loadcell_rate, p.loadcell_latency),
                 vec![cell; 4],
                 Channel::LoadCells,
             ),
@@ -162,14 +153,11 @@ impl Sensors {
 }
 
 impl Model for Sensors {
-    const INFO: ModelInfo = ModelInfo {
-        model_name: "Sensors",
-        model_identifier: "Sensors",
-        description: "Instruments of the dual-stage 3D concrete printer: laser trackers with 6-DoF probes on the platform and on the unit, drum encoders and load cells, with seeded noise, sample rates, latency, quantization and dropouts",
-        version: env!("CARGO_PKG_VERSION"),
-        default_stop_time: 10.0,
-        default_step: 0.005,
-    };
+    const INFO: ModelInfo = ModelInfo::new(
+        "Sensors",
+        env!("CARGO_PKG_VERSION"),
+        "Instruments of the dual-stage 3D concrete printer: laser trackers with 6-DoF probes on the platform and on the unit, drum encoders and load cells, with seeded noise, sample rates, latency, quantization and dropouts",
+    );
 
     fn declare(d: &mut Declare) -> Self {
         Sensors {
@@ -180,12 +168,7 @@ impl Model for Sensors {
         }
     }
 
-    fn initialize(
-        &mut self,
-        start: f64,
-        v: &mut Values,
-        _cx: &mut Context,
-    ) -> Result<(), ModelError> {
+    fn initialize(&mut self, start: f64, v: &mut Values, _cx: &mut Context) -> Outcome {
         let params = v.read(&self.params)?;
         params.validate().map_err(|e| {
             ModelError::invalid_parameter(e.name, format_args!("{} ({})", e.why, e.value))
@@ -196,7 +179,7 @@ impl Model for Sensors {
         Ok(())
     }
 
-    fn outputs(&mut self, time: f64, v: &mut Values, _cx: &mut Context) -> Result<(), ModelError> {
+    fn outputs(&mut self, time: f64, v: &mut Values, _cx: &mut Context) -> Outcome {
         let u = v.read(&self.inputs)?;
         let run = self.run_mut()?;
         let out = if run.params.ideal {
@@ -211,13 +194,7 @@ impl Model for Sensors {
         Ok(())
     }
 
-    fn step(
-        &mut self,
-        time: f64,
-        _h: f64,
-        v: &mut Values,
-        _cx: &mut Context,
-    ) -> Result<(), ModelError> {
+    fn step(&mut self, time: f64, _h: f64, v: &mut Values, _cx: &mut Context) -> Outcome {
         let u = v.read(&self.inputs)?;
         let run = self.run_mut()?;
         if !run.params.ideal {

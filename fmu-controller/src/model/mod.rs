@@ -19,7 +19,7 @@ mod params;
 mod setup;
 mod vars;
 
-use fmi_export::{Context, Declare, Model, ModelError, ModelInfo, Values};
+use fmi_export::{Context, Declare, Model, ModelError, ModelInfo, Outcome, Values};
 use nalgebra::{Vector3, Vector6};
 use printer_physics::rotation::q_a;
 use serde::{Deserialize, Serialize};
@@ -264,17 +264,14 @@ impl Controller {
 }
 
 impl Model for Controller {
-    const INFO: ModelInfo = ModelInfo {
-        model_name: "Controller",
-        model_identifier: "Controller",
-        description: "Controller of the dual-stage 3D concrete printer: reference tracks, \
+    const INFO: ModelInfo = ModelInfo::new(
+        "Controller",
+        env!("CARGO_PKG_VERSION"),
+        "Controller of the dual-stage 3D concrete printer: reference tracks, \
                       pre-tension, H-infinity, feed-forward and PI for the cable-driven coarse \
                       stage, task-space PI for the Stewart-Gough fine stage, an estimator of \
                       the plant from its instruments",
-        version: env!("CARGO_PKG_VERSION"),
-        default_stop_time: 10.0,
-        default_step: 0.005,
-    };
+    );
 
     fn declare(d: &mut Declare) -> Self {
         let defaults = Checked::new(&Params::default());
@@ -299,12 +296,7 @@ impl Model for Controller {
         }
     }
 
-    fn initialize(
-        &mut self,
-        start: f64,
-        v: &mut Values,
-        cx: &mut Context,
-    ) -> Result<(), ModelError> {
+    fn initialize(&mut self, start: f64, v: &mut Values, cx: &mut Context) -> Outcome {
         let p: Params = v.read(&self.vars.params)?;
         let checked = setup::check_parameters(&p)?;
         self.reference = Reference::new(&p.trajectory, p.speed)?;
@@ -343,7 +335,7 @@ impl Model for Controller {
         Ok(())
     }
 
-    fn outputs(&mut self, time: f64, v: &mut Values, cx: &mut Context) -> Result<(), ModelError> {
+    fn outputs(&mut self, time: f64, v: &mut Values, cx: &mut Context) -> Outcome {
         if !self.stepped {
             // The commands for the start, from the frame shown now: sampled afresh whenever
             // the master sets the readings again before the first step.
@@ -365,13 +357,7 @@ impl Model for Controller {
         Ok(())
     }
 
-    fn step(
-        &mut self,
-        time: f64,
-        h: f64,
-        v: &mut Values,
-        cx: &mut Context,
-    ) -> Result<(), ModelError> {
+    fn step(&mut self, time: f64, h: f64, v: &mut Values, cx: &mut Context) -> Outcome {
         self.frames.push(v.read(&self.vars.inputs)?.frame());
         let issued = self
             .issued
