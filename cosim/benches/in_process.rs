@@ -2,7 +2,7 @@
 //! the same system through the master with these slaves and with the packaged FMUs separates
 //! the cost of the FMI calls from the master's own.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use cosim::fmu::{slave_description, ModelDescription};
 use cosim::master::{Slave, SlaveDescription, SlaveError, SlaveResult, StateIndex, Status};
@@ -18,10 +18,16 @@ pub struct InProcess<M: Model> {
 impl<M: Model> InProcess<M> {
     /// Instantiates `M` with the model description its variable table generates.
     pub fn new(name: &str) -> Self {
+        Self::with_resources(name, None)
+    }
+
+    /// [`InProcess::new`] with the FMU's resources folder (what an importer passes as
+    /// `fmuResourceLocation`).
+    pub fn with_resources(name: &str, resources: Option<PathBuf>) -> Self {
         let xml = fmi_export::description::model_description::<M>().expect("valid variable table");
         let model = ModelDescription::parse(&xml, Path::new("in-process"))
             .expect("valid model description");
-        let instance = Instance::new(name, None, Box::new(MemorySink::default()), false)
+        let instance = Instance::new(name, resources, Box::new(MemorySink::default()), false)
             .expect("instantiates");
         InProcess {
             instance,

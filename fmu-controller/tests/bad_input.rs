@@ -1,6 +1,6 @@
 //! Bad input is refused with a message that names what is wrong: unknown track, speed outside
-//! 0.05..0.5 m/s, non-finite or absurd measurements, bad gains, and the H-infinity switch
-//! without a controller file.
+//! 0.05..0.5 m/s, non-finite or absurd readings of the instruments, bad gains and estimator
+//! bandwidths, and the H-infinity switch without a controller file.
 
 mod common;
 
@@ -53,9 +53,12 @@ fn non_finite_measurements_are_refused() {
     let mut c = fresh();
     assert_eq!(c.initialize(), Status::Ok);
     for (name, value) in [
-        ("x_A", f64::NAN),
-        ("phi_m_3", f64::INFINITY),
-        ("beta_B", f64::NEG_INFINITY),
+        ("x_A_meas", f64::NAN),
+        ("phi_m_3_meas", f64::INFINITY),
+        ("beta_B_meas", f64::NEG_INFINITY),
+        ("tension_2_meas", f64::NAN),
+        ("tracker_B_stamp", f64::NAN),
+        ("frame_time", f64::INFINITY),
     ] {
         assert_eq!(c.set_reals(&[(name, value)]), Status::Error);
         assert!(
@@ -72,7 +75,8 @@ fn non_finite_measurements_are_refused() {
 fn measurements_that_overflow_the_commands_are_refused_not_passed_on() {
     let mut c = fresh();
     assert_eq!(c.initialize(), Status::Ok);
-    assert_eq!(c.set_reals(&[("x_A", 1e308)]), Status::Ok);
+    // The first frame, before any step: the commands for the start are computed from it.
+    assert_eq!(c.set_reals(&[("x_A_meas", 1e308)]), Status::Ok);
     let vr = c.vr("tau_1");
     let mut out = [0.0];
     assert_eq!(c.inst.get_real(&[vr], &mut out), Status::Error);
@@ -110,6 +114,16 @@ fn bad_gains_and_limits_are_named() {
             "ff_lookahead",
             0.5,
             "parameter ff_lookahead: must be within 0..0.1 s",
+        ),
+        (
+            "estimator_bandwidth_A",
+            0.0,
+            "parameter estimator_bandwidth_A: must be in (0, 1000] rad/s",
+        ),
+        (
+            "estimator_bandwidth_drum",
+            5000.0,
+            "parameter estimator_bandwidth_drum: must be in (0, 1000] rad/s",
         ),
     ] {
         let mut c = fresh();

@@ -61,24 +61,33 @@ fn a_one_state_controller_runs_as_its_equations_say() {
         "{}",
         c.log.text()
     );
-    // The unit sits 1 cm left of the reference and 2 cm below it.
-    assert_eq!(c.set_reals(&[("x_A", -0.01), ("y_A", -0.02)]), Status::Ok);
-    // t = 0: the state is zero, u = D e.
-    assert!((c.get("tau_hinf_1") - 0.1).abs() < 1e-15);
-    assert!((c.get("tau_hinf_2") - 0.2).abs() < 1e-15);
+    // The unit's tracker shows it 1 cm left of the start and 2 cm below it, and holds that
+    // sample (no newer one arrives): the controller keeps estimating the unit that far off
+    // the reference, a constant error e = (0.01, 0.02) m.
+    assert_eq!(
+        c.set_reals(&[("x_A_meas", -0.01), ("y_A_meas", -0.02)]),
+        Status::Ok
+    );
+    let e = [0.01_f64, 0.02];
+    assert!((c.get("e_A") - e[0].hypot(e[1])).abs() < 1e-15);
+    // Before the first step the state is zero: u = D e.
+    assert!((c.get("tau_hinf_1") - 10.0 * e[0]).abs() < 1e-15);
+    assert!((c.get("tau_hinf_2") - 10.0 * e[1]).abs() < 1e-15);
     assert_eq!(c.get("tau_hinf_4"), 0.0);
     // Total = pre-tension + H-infinity (the other terms are off).
     assert!((c.get("tau_1") - (c.get("tau_pre_1") + 0.1)).abs() < 1e-12);
-    let e0 = c.get("x_ref") + 0.01;
-    assert_eq!(c.inst.do_step(0.0, STEP), Status::Ok);
-    // t = h: x1 = e_x(0); u = C x1 + D e(h).
-    let e1 = c.get("x_ref") + 0.01;
-    assert!((c.get("tau_hinf_1") - (e0 + 10.0 * e1)).abs() < 1e-14);
-    assert!((c.get("tau_hinf_4") + e0).abs() < 1e-14);
-    assert_eq!(c.inst.do_step(STEP, STEP), Status::Ok);
-    let e2 = c.get("x_ref") + 0.01;
-    assert!((c.get("tau_hinf_4") + (0.5 * e0 + e1)).abs() < 1e-14);
-    assert!((c.get("tau_hinf_1") - (0.5 * e0 + e1 + 10.0 * e2)).abs() < 1e-14);
+    // Each step advances the state with the error the acting commands came from and issues
+    // the commands of the next instant: x[k+1] = 0.5 x[k] + e_x, u[k+1] = C x[k+1] + D e.
+    let mut x = 0.0;
+    for k in 0..20 {
+        assert_eq!(c.inst.do_step(k as f64 * STEP, STEP), Status::Ok);
+        x = 0.5 * x + e[0];
+        let (u1, u4) = (c.get("tau_hinf_1"), c.get("tau_hinf_4"));
+        assert!((u1 - (x + 10.0 * e[0])).abs() < 1e-14, "step {k}: {u1}");
+        assert!((u4 + x).abs() < 1e-14, "step {k}: {u4}");
+    }
+    // The state settles at e_x / (1 - 0.5).
+    assert!((x - 2.0 * e[0]).abs() < 1e-7);
 }
 
 #[test]
@@ -187,7 +196,8 @@ fn malformed_files_are_refused_with_the_rule_they_break() {
 
 #[test]
 fn a_serialized_snapshot_restores_every_state_bit_for_bit() {
-    // H-infinity, both PIs and the reference: all in the FMU state.
+    // H-infinity, both PIs, the reference, the estimator and the frames kept: all in the FMU
+    // state.
     let dir = tempfile::tempdir().expect("temporary folder");
     let mut c = with_file(dir.path(), &one_state().to_string());
     for name in ["enable_pi", "enable_fine"] {
@@ -199,14 +209,21 @@ fn a_serialized_snapshot_restores_every_state_bit_for_bit() {
         Status::Ok
     );
     assert_eq!(c.initialize(), Status::Ok, "{}", c.log.text());
-    assert_eq!(
-        c.set_reals(&[("x_A", -0.01), ("y_A", 0.003), ("x_B", 0.002)]),
-        Status::Ok
-    );
     let names = ["tau_1", "tau_hinf_4", "tau_pi_2", "f_3", "x_ref"];
+    // A unit drifting off the start and a plate off it, sampled at every step.
     let run = |c: &mut Fmu<Controller>, from: usize| -> Vec<f64> {
         for k in from..from + 50 {
-            assert_eq!(c.inst.do_step(k as f64 * STEP, STEP), Status::Ok);
+            let t = k as f64 * STEP;
+            let frame = [
+                ("x_A_meas", -0.01 + 0.02 * t),
+                ("y_A_meas", 0.003),
+                ("x_B_meas", 0.002 - 0.01 * t),
+                ("tracker_A_stamp", t),
+                ("tracker_B_stamp", t),
+                ("frame_time", t),
+            ];
+            assert_eq!(c.set_reals(&frame), Status::Ok);
+            assert_eq!(c.inst.do_step(t, STEP), Status::Ok);
         }
         names.iter().map(|n| c.get(n)).collect()
     };

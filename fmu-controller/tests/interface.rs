@@ -1,15 +1,17 @@
-//! SPEC 7's interface: the names, causalities and units of the controller's variables, the
-//! fine plant's outputs wired by name, and the direct feedthrough declared in the model
-//! structure (outputs depend on inputs of the same instant).
+//! SPEC 7's interface: the names, causalities and units of the controller's variables; its
+//! inputs are the Sensors FMU's outputs (the instruments' readings and their time stamps) and
+//! nothing of the plants reaches it unmeasured in the printer system; and no output depends
+//! on an input of the same instant (a sampled controller: its commands act from the next
+//! communication point).
 
 mod common;
 
-use common::Fmu;
+use common::{Fmu, STEP};
+use cosim::ssp::SystemDescription;
 use fmi_export::{Causality, Status, Variable};
-use fmu_coarse::CoarseStage;
 use fmu_controller::trajectory::{TrackKind, Trajectory};
 use fmu_controller::Controller;
-use fmu_fine::FineStage;
+use fmu_sensors::Sensors;
 
 fn find<'a>(vars: &'a [Variable], name: &str) -> &'a Variable {
     vars.iter()
@@ -46,16 +48,32 @@ fn spec_7_names_have_their_causality_and_unit() {
             "{name}"
         );
     }
-    let mut inputs: Vec<(String, &str)> = ["x_A", "y_A", "z_A", "x_B", "y_B", "z_B"]
-        .map(|n| (n.to_owned(), "m"))
-        .to_vec();
-    for n in ["phi_A", "theta_A", "psi_A", "alpha_B", "beta_B", "zeta_B"] {
-        inputs.push((n.to_owned(), "rad"));
+    let mut inputs: Vec<(String, &str)> = Vec::new();
+    for n in ["x_A", "y_A", "z_A", "x_B", "y_B", "z_B"] {
+        inputs.push((format!("{n}_meas"), "m"));
     }
-    inputs.extend(indexed("phi_m", 4).into_iter().map(|n| (n, "rad")));
-    inputs.extend(indexed("omega_m", 4).into_iter().map(|n| (n, "rad/s")));
-    inputs.extend(["F_wind_x", "F_wind_y"].map(|n| (n.to_owned(), "N")));
-    inputs.extend(indexed("tension", 4).into_iter().map(|n| (n, "N")));
+    for n in ["phi_A", "theta_A", "psi_A", "alpha_B", "beta_B", "zeta_B"] {
+        inputs.push((format!("{n}_meas"), "rad"));
+    }
+    inputs.extend(
+        indexed("phi_m", 4)
+            .into_iter()
+            .map(|n| (n + "_meas", "rad")),
+    );
+    inputs.extend(
+        indexed("tension", 4)
+            .into_iter()
+            .map(|n| (n + "_meas", "N")),
+    );
+    for n in [
+        "tracker_A_stamp",
+        "tracker_B_stamp",
+        "encoder_stamp",
+        "loadcell_stamp",
+        "frame_time",
+    ] {
+        inputs.push((n.to_owned(), "s"));
+    }
     for (name, unit) in &inputs {
         let v = find(vars, name);
         assert_eq!(
@@ -75,30 +93,33 @@ fn spec_7_names_have_their_causality_and_unit() {
         "ki_A",
         "kp_B_x",
         "ki_B_zeta",
+        "estimator_bandwidth_A",
+        "estimator_bandwidth_B",
+        "estimator_bandwidth_drum",
     ] {
         assert_eq!(find(vars, name).causality, Causality::Parameter, "{name}");
     }
     assert_eq!(find(vars, "speed").range, Some((0.05, 0.5)));
-    let counted = vars
-        .iter()
-        .filter(|v| v.causality == Causality::Output)
-        .count();
-    assert_eq!(counted, outputs.len());
+    let count = |causality| vars.iter().filter(|v| v.causality == causality).count();
+    assert_eq!(count(Causality::Output), outputs.len());
+    // Nothing else comes in: no plant state, no velocity, no wind force.
+    assert_eq!(count(Causality::Input), inputs.len());
+    let names = c.inst.table();
+    for gone in ["x_A", "omega_m_1", "vx_B", "F_wind_x", "fine_pi_sampled"] {
+        assert!(names.by_name(gone).is_none(), "{gone} is still declared");
+    }
 }
 
 #[test]
-fn every_plate_input_is_a_fine_plant_output_of_the_same_unit() {
+fn every_input_is_a_sensors_output_of_the_same_unit() {
     let c = Fmu::<Controller>::new(None);
-    let fine = Fmu::<FineStage>::new(None);
-    let plate_inputs = c
-        .inst
-        .table()
-        .variables()
-        .iter()
-        .filter(|v| v.causality == Causality::Input && v.name.ends_with("_B"));
+    let sensors = Fmu::<Sensors>::new(None);
     let mut n = 0;
-    for v in plate_inputs {
-        let out = find(fine.inst.table().variables(), &v.name);
+    for v in c.inst.table().variables() {
+        if v.causality != Causality::Input {
+            continue;
+        }
+        let out = find(sensors.inst.table().variables(), &v.name);
         assert_eq!(
             (out.causality, out.unit),
             (Causality::Output, v.unit),
@@ -107,93 +128,88 @@ fn every_plate_input_is_a_fine_plant_output_of_the_same_unit() {
         );
         n += 1;
     }
-    assert_eq!(n, 12, "pose and rates of plate B");
+    assert_eq!(
+        n, 25,
+        "two poses, drums, tensions, four stamps and the frame time"
+    );
 }
 
 #[test]
-fn outputs_declare_the_inputs_they_depend_on_at_the_same_instant() {
+fn in_the_printer_system_every_input_comes_from_the_sensors_and_is_connected() {
+    let file = common::root().join("systems/printer.ssd");
+    let system = SystemDescription::load(&file).expect("the printer system");
     let c = Fmu::<Controller>::new(None);
-    let vars = c.inst.table().variables();
-    let deps = |name: &str| -> Vec<&str> {
-        find(vars, name)
-            .depends_on
-            .iter()
-            .map(|&vr| vars[vr as usize].name.as_str())
-            .collect()
-    };
-    let tau = deps("tau_1");
-    for input in ["x_A", "y_A", "psi_A", "phi_m_4", "omega_m_1", "F_wind_y"] {
-        assert!(tau.contains(&input), "tau_1 on {input}: {tau:?}");
-    }
-    assert!(!tau.contains(&"x_B"));
-    assert!(
-        deps("tau_pre_1").is_empty(),
-        "the pre-tension follows the reference alone"
-    );
-    assert_eq!(deps("tau_hinf_2"), ["x_A", "y_A"]);
-    assert_eq!(deps("e_B"), ["x_B", "y_B"]);
-    let f = deps("f_6");
-    assert!(
-        f.contains(&"x_B") && f.contains(&"dzeta_B") && f.contains(&"z_A"),
-        "{f:?}"
-    );
-    assert!(deps("x_ref").is_empty());
-}
-
-#[test]
-fn every_coarse_input_is_a_coarse_plant_output_and_the_fmus_close_the_loop_by_name() {
-    let mut c = common::controller("circle", 0.1, &[("enable_fine", false)]);
-    let mut plant = Fmu::<CoarseStage>::new(None);
-    assert!(
-        plant.initialize() <= Status::Warning,
-        "{}",
-        plant.log.text()
-    );
-    let wires: Vec<(u32, u32)> = c
+    let inputs: Vec<&str> = c
         .inst
         .table()
         .variables()
         .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Input && !v.name.ends_with("_B"))
-        .map(|(vr, v)| {
-            let out = find(plant.inst.table().variables(), &v.name);
-            assert_eq!(
-                (out.causality, out.unit),
-                (Causality::Output, v.unit),
-                "{}",
-                v.name
-            );
-            (plant.vr(&v.name), vr as u32)
-        })
+        .filter(|v| v.causality == Causality::Input)
+        .map(|v| v.name.as_str())
         .collect();
-    assert_eq!(
-        wires.len(),
-        20,
-        "pose, drum angles and rates, wind force, tensions"
-    );
-    let (from, to): (Vec<u32>, Vec<u32>) = wires.into_iter().unzip();
-    let taus = ["tau_1", "tau_2", "tau_3", "tau_4"].map(|n| c.vr(n));
-    let plant_taus = ["tau_1", "tau_2", "tau_3", "tau_4"].map(|n| plant.vr(n));
-    let mut worst: f64 = 0.0;
-    for k in 0..400 {
-        let t = k as f64 * common::STEP;
-        let mut y = vec![0.0; from.len()];
-        assert!(plant.inst.get_real(&from, &mut y) <= Status::Warning);
-        assert_eq!(c.inst.set_real(&to, &y), Status::Ok);
-        let mut tau = [0.0; 4];
-        assert!(c.inst.get_real(&taus, &mut tau) <= Status::Warning);
-        worst = worst.max(c.get("e_A"));
-        assert_eq!(plant.inst.set_real(&plant_taus, &tau), Status::Ok);
-        assert!(c.inst.do_step(t, common::STEP) <= Status::Warning);
-        assert!(
-            plant.inst.do_step(t, common::STEP) <= Status::Warning,
-            "{}",
-            plant.log.text()
+    let into_controller: Vec<_> = system
+        .connections
+        .iter()
+        .filter(|w| w.to.component == "Controller")
+        .collect();
+    for w in &into_controller {
+        assert_eq!(
+            (w.from.component.as_str(), &w.from.variable),
+            ("Sensors", &w.to.variable),
+            "{} -> Controller.{}",
+            w.from.component,
+            w.to.variable
         );
     }
-    println!("coarse FMU by name, 2 s of the circle: max e_A {worst:.3e} m");
-    assert!(worst < 1e-3, "{worst}");
+    for input in inputs {
+        let wired = into_controller.iter().filter(|w| w.to.variable == input);
+        assert_eq!(wired.count(), 1, "Controller.{input}");
+    }
+}
+
+#[test]
+fn no_output_depends_on_an_input_of_the_same_instant() {
+    let mut c = common::controller("square", 0.3, &[]);
+    let vars = c.inst.table().variables().to_vec();
+    for v in vars.iter().filter(|v| v.causality == Causality::Output) {
+        assert!(
+            v.depends_on.is_empty(),
+            "{} depends on {:?}",
+            v.name,
+            v.depends_on
+        );
+    }
+    // And it does not: after a step, the outputs are the commands that step issued, whatever
+    // the inputs are set to before the next.
+    let watched: Vec<String> = ["tau_1", "tau_4", "f_2", "f_6", "e_A", "e_B", "x_ref"]
+        .map(String::from)
+        .to_vec();
+    let frame = |t: f64, offset: f64| {
+        [
+            ("x_A_meas", 0.002 + offset),
+            ("y_B_meas", -0.001 + offset),
+            ("phi_m_2_meas", 0.01 + offset),
+            ("tension_3_meas", 2.0e4 + 1e3 * offset),
+            ("tracker_A_stamp", t),
+            ("tracker_B_stamp", t),
+            ("encoder_stamp", t),
+            ("loadcell_stamp", t),
+            ("frame_time", t),
+        ]
+    };
+    for k in 0..10 {
+        let t = k as f64 * STEP;
+        assert_eq!(c.set_reals(&frame(t, 0.0)), Status::Ok);
+        assert!(
+            c.inst.do_step(t, STEP) <= Status::Warning,
+            "{}",
+            c.log.text()
+        );
+        let issued: Vec<f64> = watched.iter().map(|n| c.get(n)).collect();
+        assert_eq!(c.set_reals(&frame(t + STEP, 0.01)), Status::Ok);
+        let later: Vec<f64> = watched.iter().map(|n| c.get(n)).collect();
+        assert_eq!(issued, later, "step {k}");
+    }
 }
 
 #[test]

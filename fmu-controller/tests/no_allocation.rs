@@ -1,13 +1,15 @@
 //! The 5 ms loop must not allocate: sampling the reference, and the controller's outputs and
-//! step through its FMI instance with every term on (H-infinity included). Counted with the
-//! `allocation-counter` crate, per thread, so the test harness's other threads do not count.
+//! step through its FMI instance with every term on (H-infinity included), in the printer
+//! system. Counted with the `allocation-counter` crate, per thread, so the test harness's
+//! other threads do not count.
 
 mod common;
 
-use common::{Coarse, Fmu, STEP};
-use fmi_export::Status;
+use std::cell::Cell;
+use std::rc::Rc;
+
+use common::{Around, Hardware, Hook, Printer, STEP};
 use fmu_controller::trajectory::{TrackKind, Trajectory};
-use fmu_controller::Controller;
 
 #[test]
 fn sampling_a_whole_run_allocates_nothing() {
@@ -41,49 +43,42 @@ fn sampling_a_whole_run_allocates_nothing() {
 
 #[test]
 fn the_controllers_outputs_and_steps_allocate_nothing() {
-    let dir = tempfile::tempdir().expect("temporary folder");
-    let file = include_str!("data/hinf_two_state.json");
-    std::fs::write(dir.path().join("hinf.json"), file).expect("writable");
-    let mut c = Fmu::<Controller>::new(Some(dir.path().to_path_buf()));
-    assert_eq!(c.set_string("trajectory", "square"), Status::Ok);
-    assert_eq!(c.set_bool("enable_hinf", true), Status::Ok);
-    assert_eq!(c.initialize(), Status::Ok, "{}", c.log.text());
-    // The coarse plant closes the loop; its own step is left out of the count.
-    let mut plant = Coarse::nominal();
-    let names: Vec<String> = plant.outputs().into_iter().map(|(n, _)| n).collect();
-    let inputs: Vec<u32> = names.iter().map(|n| c.vr(n)).collect();
-    let taus: Vec<u32> = ["tau_1", "tau_2", "tau_3", "tau_4"]
-        .map(|n| c.vr(n))
-        .to_vec();
-    let others: Vec<u32> = ["f_1", "f_6", "e_A", "e_B", "tau_hinf_2"]
-        .map(|n| c.vr(n))
-        .to_vec();
-    let (mut tau, mut out) = ([0.0; 4], [0.0; 5]);
-    let mut values = vec![0.0; inputs.len()];
-    let mut status = Status::Ok;
-    let info = allocation_counter::measure(|| {
-        for k in 0..2000 {
-            let t = k as f64 * STEP;
-            allocation_counter::opt_out(|| {
-                for (slot, (_, v)) in values.iter_mut().zip(plant.outputs()) {
-                    *slot = v;
+    // The printer system with every term on (the shipped H-infinity design included) and the
+    // realistic instruments: each of the Controller's get, set and step calls is counted,
+    // from its first step on (initialization may allocate; the plants' and instruments' calls
+    // are not the Controller's).
+    let counted = Rc::new(Cell::new((0_u64, 0_u64)));
+    let steps = Rc::new(Cell::new(false));
+    let (c, s) = (Rc::clone(&counted), Rc::clone(&steps));
+    let run = Printer::new(Hardware::Realistic)
+        .track("square", 0.5)
+        .set("Controller.enable_hinf", true)
+        .record(&["Controller.f_1", "Controller.tau_hinf_2"])
+        .run_with(10.0, move |name, slave| {
+            if name != "Controller" {
+                return slave;
+            }
+            let (c, s) = (Rc::clone(&c), Rc::clone(&s));
+            let hook: Hook = Box::new(move |call, f| {
+                s.set(s.get() || call == "do_step");
+                if !s.get() {
+                    return f();
                 }
+                let info = allocation_counter::measure(f);
+                let (calls, allocations) = c.get();
+                c.set((calls + 1, allocations + info.count_total));
             });
-            status = status.max(c.inst.set_real(&inputs, &values));
-            status = status.max(c.inst.get_real(&taus, &mut tau));
-            status = status.max(c.inst.get_real(&others, &mut out));
-            status = status.max(c.inst.do_step(t, STEP));
-            allocation_counter::opt_out(|| plant.advance(tau, t, STEP));
-        }
-    });
-    assert_eq!(status, Status::Ok, "{}", c.log.text());
-    assert!(
-        tau.iter().all(|&x| x > 1000.0) && out.iter().all(|x| x.is_finite()),
-        "{tau:?} {out:?}"
-    );
+            Box::new(Around { inner: slave, hook })
+        });
+    let (calls, allocations) = counted.get();
+    assert!(calls >= 3 * 1999, "{calls} calls counted");
     assert_eq!(
-        info.count_total, 0,
-        "2000 steps allocated {} times",
-        info.count_total
+        allocations, 0,
+        "{calls} calls allocated {allocations} times"
     );
+    // The loop ran with every term acting.
+    assert!(run.max_nozzle() < 1e-3, "{}", run.max_nozzle());
+    for name in ["Controller.f_1", "Controller.tau_hinf_2"] {
+        assert!(run.channel(name).iter().any(|x| *x != 0.0), "{name}");
+    }
 }

@@ -6,6 +6,12 @@ use std::collections::VecDeque;
 
 use serde::{Deserialize, Serialize};
 
+/// A sampling instant this close to a report, as a share of the reports' interval, is the
+/// report's own: a plant's clock t + h can be an ulp off the instant k h an instrument samples
+/// at, and a master that has not yet handed over the next report holds this one there, so
+/// interpolating towards the next would make the reading depend on the master's order.
+const SAME_INSTANT: f64 = 1e-9;
+
 /// Time-stamped reports of a signal of `width` components, oldest first, times increasing.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct History {
@@ -88,7 +94,11 @@ impl History {
         for (c, o) in out.iter_mut().enumerate().take(w) {
             let v0 = self.values[(after - 1) * w + c];
             let v1 = self.values[after * w + c];
-            *o = if f == 0.0 { v0 } else { v0 + f * (v1 - v0) };
+            *o = if f < SAME_INSTANT {
+                v0
+            } else {
+                v0 + f * (v1 - v0)
+            };
         }
     }
 }

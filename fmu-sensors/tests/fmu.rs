@@ -113,6 +113,46 @@ fn with_the_plants_clocks_the_readings_do_not_depend_on_the_master_s_order() {
     assert_eq!(readings(true), readings(false));
 }
 
+/// [`readings`] of curved signals with the plant's clock as a plant's FMU keeps it, the sum
+/// t + h of the communication point and the step, which can be an ulp off the instant k h
+/// the instruments sample at; every instrument a step late, so that either master can hand
+/// it the sample it shows (with less, only a Gauss-Seidel master that steps the plants first
+/// gives the instrument the plant's newest instant in time).
+fn readings_on_the_plants_clock(gauss_seidel: bool) -> Vec<[u64; 3]> {
+    let late = [("encoder_latency", H), ("loadcell_latency", H)];
+    let mut f = sensors(&late, false);
+    let plant = |k: usize| {
+        let clock = if k == 0 { 0.0 } else { (k - 1) as f64 * H + H };
+        let t = k as f64 * H;
+        [
+            ("x_A", (3.0 * t).sin()),
+            ("phi_m_1", 40.0 * t * t),
+            ("tension_4", 2e4 * (1.0 + 0.1 * (5.0 * t).cos())),
+            ("time_A", clock),
+            ("time_B", clock),
+        ]
+    };
+    // The start, as the master's initialization hands it over and reads the outputs.
+    assert_eq!(f.set_reals(&plant(0)), Status::Ok);
+    f.get("x_A_meas");
+    (0..400)
+        .map(|k| {
+            let given = if gauss_seidel { k + 1 } else { k };
+            assert_eq!(f.set_reals(&plant(given)), Status::Ok);
+            assert_eq!(f.steps(1, H), Status::Ok);
+            ["x_A_meas", "phi_m_1_meas", "tension_4_meas"].map(|n| f.get(n).to_bits())
+        })
+        .collect()
+}
+
+#[test]
+fn a_plant_clock_an_ulp_off_the_sampling_instant_changes_no_reading() {
+    assert_eq!(
+        readings_on_the_plants_clock(true),
+        readings_on_the_plants_clock(false)
+    );
+}
+
 #[test]
 fn bad_parameters_are_refused_by_name() {
     for (name, value) in [

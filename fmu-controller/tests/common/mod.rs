@@ -1,21 +1,42 @@
-//! What the controller's integration tests share: the controller driven through the FMI
-//! layer by variable name (crate `fmi-test`), and the coarse plant (crate `fmu-coarse`,
-//! through its Rust API) wired to it as the orchestrator wires the FMUs.
+//! What the controller's integration tests share: the printer as its users run it, in-process.
+//!
+//! The four models (CoarseStage, FineStage, Sensors, Controller) run as fmi-export instances
+//! called in-process (no dlopen: a change to a model is tested without packaging it), wired by
+//! the printer system's own description, `systems/printer.ssd` (the file `orchestrator run`
+//! runs, so a test's loop is the users' loop), and stepped by the engine's master (crate
+//! `cosim`), Gauss-Seidel or Jacobi. The chain is the real one: Coarse -> Fine -> Sensors ->
+//! Controller -> the plants; the Controller sees nothing but what the instruments report.
+//!
+//! Instruments and drives are either the realistic defaults of the FMUs or ideal (the thesis's
+//! assumptions, as the `ideal` scenario sets them). The errors judged are the true ones, the
+//! plants' positions against the Controller's reference at the same communication point, as
+//! the run summary reports them; the Controller's own `e_A` and `e_B` are its estimates.
 #![allow(dead_code)] // each test binary uses its own part of this module
 
+#[path = "../../../cosim/benches/in_process.rs"]
+mod in_process;
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
+
+use cosim::master::{
+    Algorithm, Component, Experiment, ParamSetting, Simulation, Slave, SlaveDescription,
+    SlaveResult, StateIndex, VarRef,
+};
+use cosim::observe::{Series, TimeSeries};
+use cosim::ssp::SystemDescription;
 use fmi_export::Status;
 pub use fmi_test::Fmu;
-use fmu_coarse::dynamics::{State, DRUM, VEL};
-use fmu_coarse::integrate::advance;
-use fmu_coarse::params::Params;
-use fmu_coarse::plant::Plant;
+use fmu_coarse::CoarseStage;
 use fmu_controller::Controller;
-use printer_physics::rotation::q_a;
+use fmu_fine::FineStage;
+use fmu_sensors::Sensors;
+pub use in_process::InProcess;
 
 /// Communication step [s] (SPEC 4).
 pub const STEP: f64 = 0.005;
 
-/// The controller, configured: `trajectory`, `speed` and the switches `(name, on)`.
+/// The controller alone, configured: `trajectory`, `speed` and the switches `(name, on)`.
 pub fn controller(track: &str, speed: f64, switches: &[(&str, bool)]) -> Fmu<Controller> {
     let mut c = Fmu::<Controller>::new(None);
     assert_eq!(c.set_string("trajectory", track), Status::Ok);
@@ -27,257 +48,374 @@ pub fn controller(track: &str, speed: f64, switches: &[(&str, bool)]) -> Fmu<Con
     c
 }
 
-/// The nominal coarse plant (no misalignment, no wind) at its start equilibrium.
-pub struct Coarse {
-    /// Plant constants.
-    pub plant: Plant,
-    /// State.
-    pub x: State<f64>,
-    /// Constant wind force on the unit (F_x, F_y) [N].
-    pub wind: [f64; 2],
-    /// Whether the wind force is measured (the outputs F_wind_x, F_wind_y are wired).
-    pub wind_measured: bool,
-    internal_step: f64,
+/// The workspace's root.
+pub fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-impl Coarse {
-    /// Default parameters, started at rest at the origin.
-    pub fn nominal() -> Self {
-        Coarse::with(Params::default())
-    }
-
-    /// The plant with `params` (misalignment, deflection), started as its setup says.
-    pub fn with(params: Params) -> Self {
-        let setup = fmu_coarse::setup::setup(&params).expect("default plant sets up");
-        Coarse {
-            plant: setup.plant,
-            x: setup.start,
-            wind: [0.0; 2],
-            wind_measured: false,
-            internal_step: params.internal_step,
-        }
-    }
-
-    /// The plant's outputs under the names of SPEC 7 that the controller takes.
-    pub fn outputs(&self) -> Vec<(String, f64)> {
-        let x = &self.x;
-        let mut out = Vec::new();
-        for (k, n) in ["x_A", "y_A", "z_A", "phi_A", "theta_A", "psi_A"]
-            .iter()
-            .enumerate()
-        {
-            out.push((n.to_string(), x[k]));
-        }
-        let q = q_a(x[3], x[4], x[5]);
-        let cables = fmu_coarse::dynamics::cables(&self.plant, x, &q);
-        for i in 0..4 {
-            out.push((format!("phi_m_{}", i + 1), x[DRUM + i]));
-            out.push((format!("omega_m_{}", i + 1), x[VEL + DRUM + i]));
-            out.push((format!("tension_{}", i + 1), cables[i].t));
-        }
-        if self.wind_measured {
-            out.push(("F_wind_x".into(), self.wind[0]));
-            out.push(("F_wind_y".into(), self.wind[1]));
-        }
-        out
-    }
-
-    /// Advances over `h` with torques `tau` held, in the constant wind.
-    pub fn advance(&mut self, tau: [f64; 4], t: f64, h: f64) {
-        let wind = self.wind;
-        self.x = advance(
-            &self.plant,
-            &self.x,
-            tau,
-            &mut |_| wind,
-            t,
-            h,
-            self.internal_step,
-        )
-        .state;
-    }
+/// The Controller's resources folder (the shipped H-infinity designs).
+pub fn resources() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("resources")
 }
 
-/// Result of a closed-loop run.
-pub struct Run {
-    /// Largest coarse error e_A [m].
-    pub max_error: f64,
-    /// Its time [s].
-    pub at: f64,
-    /// Largest drum torque command [N m].
-    pub max_tau: f64,
-    /// Smallest drum torque command [N m].
-    pub min_tau: f64,
-}
-
-/// Controller and nominal coarse plant in a loop for `duration` [s]: at every communication
-/// point the controller reads the plant's outputs and answers with torques of the same
-/// instant, which the plant holds over the step.
-pub fn closed_loop(c: &mut Fmu<Controller>, duration: f64) -> Run {
-    closed_loop_with(c, Coarse::nominal(), duration)
-}
-
-/// [`closed_loop`] with a given plant.
-pub fn closed_loop_with(c: &mut Fmu<Controller>, mut plant: Coarse, duration: f64) -> Run {
-    let steps = (duration / STEP).round() as usize;
-    let taus = ["tau_1", "tau_2", "tau_3", "tau_4"].map(|n| c.vr(n));
-    let e_a = c.vr("e_A");
-    let names: Vec<String> = plant.outputs().into_iter().map(|(n, _)| n).collect();
-    let vrs: Vec<u32> = names.iter().map(|n| c.vr(n)).collect();
-    let mut run = Run {
-        max_error: 0.0,
-        at: 0.0,
-        max_tau: f64::MIN,
-        min_tau: f64::MAX,
-    };
-    for k in 0..steps {
-        let t = k as f64 * STEP;
-        let values: Vec<f64> = plant.outputs().into_iter().map(|(_, v)| v).collect();
-        assert_eq!(
-            c.inst.set_real(&vrs, &values),
-            Status::Ok,
-            "{}",
-            c.log.text()
-        );
-        let mut tau = [0.0; 4];
-        assert!(
-            c.inst.get_real(&taus, &mut tau) <= Status::Warning,
-            "{}",
-            c.log.text()
-        );
-        let mut e = [0.0];
-        c.inst.get_real(&[e_a], &mut e);
-        if e[0] > run.max_error {
-            run.max_error = e[0];
-            run.at = t;
-        }
-        run.max_tau = run
-            .max_tau
-            .max(tau.iter().copied().fold(f64::MIN, f64::max));
-        run.min_tau = run
-            .min_tau
-            .min(tau.iter().copied().fold(f64::MAX, f64::min));
-        assert!(
-            c.inst.do_step(t, STEP) <= Status::Warning,
-            "{}",
-            c.log.text()
-        );
-        plant.advance(tau, t, STEP);
-    }
-    run
-}
-
-/// Largest errors of a run with both stages.
-pub struct NozzleRun {
-    /// Largest coarse error e_A [m].
-    pub e_a: f64,
-    /// Largest nozzle error e_B [m].
-    pub e_b: f64,
-    /// Largest nozzle error after the first second [m] (past the start transient of a
-    /// misaligned plant, which starts away from its equilibrium).
-    pub e_b_late: f64,
-    /// Largest coarse error after the first ten seconds [m] (past that transient and the
-    /// anchors' identification).
-    pub e_a_late: f64,
-}
-
-/// The order in which [`nozzle_loop_in`] steps the three models.
+/// The instruments and drives of a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Order {
-    /// The controller reads the plants' outputs at t, answers, and steps from t with them;
-    /// then the plants step: every model steps from the inputs of the same instant.
-    SameInstant,
-    /// The orchestrator's default Gauss-Seidel order (Coarse, Fine, Controller): the plants
-    /// step first, then the controller gets their outputs at t + h as its inputs for
-    /// `do_step(t)`, and its outputs are read at t + h for the plants' next step.
-    GaussSeidel,
+pub enum Hardware {
+    /// The FMUs' defaults: trackers, encoders and load cells of the classes
+    /// `fmu-sensors/README.md` names, drum motors and legs with their limits and lags.
+    Realistic,
+    /// The thesis's assumptions, as the `ideal` scenario sets them: every reading the true
+    /// signal at once, every command delivered at once and in full.
+    Ideal,
 }
 
-/// The three models in a loop, as the orchestrator wires the FMUs: the nominal coarse plant,
-/// the fine plant (`fmu-fine` through its FMI instance, its base the coarse pose of the same
-/// instant) and the controller; every model holds its inputs over the step.
-pub fn nozzle_loop(c: &mut Fmu<Controller>, duration: f64) -> NozzleRun {
-    nozzle_loop_in(c, Coarse::nominal(), duration, Order::SameInstant)
+/// What [`Hardware::Ideal`] sets (the instruments' and drives' part of
+/// `systems/scenarios/ideal.ssv`; a limit of 1e30 is none).
+const IDEAL: [(&str, &str); 8] = [
+    ("Sensors.ideal", "true"),
+    ("Coarse.motor_tau_max", "1e30"),
+    ("Coarse.motor_tau_rate_max", "1e30"),
+    ("Coarse.motor_time_constant", "0"),
+    ("Coarse.motor_omega_max", "1e30"),
+    ("Fine.leg_f_max", "1e30"),
+    ("Fine.leg_time_constant", "0"),
+    ("Controller.tau_max", "20000"),
+];
+
+/// A run of the printer system being set up: parameters (applied in order, the last value
+/// wins) and the master.
+#[derive(Clone)]
+pub struct Printer {
+    settings: Vec<ParamSetting>,
+    algorithm: Algorithm,
+    controller_first: bool,
+    channels: Vec<String>,
 }
 
-/// [`nozzle_loop`] with a given coarse plant, in a given order.
-pub fn nozzle_loop_in(
-    c: &mut Fmu<Controller>,
-    mut coarse: Coarse,
-    duration: f64,
-    order: Order,
-) -> NozzleRun {
-    use fmu_fine::FineStage;
-    const BASE: [&str; 6] = ["x_A", "y_A", "z_A", "phi_A", "theta_A", "psi_A"];
-    const PLATE: [&str; 12] = [
-        "x_B", "y_B", "z_B", "alpha_B", "beta_B", "zeta_B", "vx_B", "vy_B", "vz_B", "dalpha_B",
-        "dbeta_B", "dzeta_B",
-    ];
-    const LEGS: [&str; 6] = ["f_1", "f_2", "f_3", "f_4", "f_5", "f_6"];
-    let mut fine = Fmu::<FineStage>::new(None);
-    let base = |coarse: &Coarse| -> Vec<(&'static str, f64)> {
-        BASE.iter().copied().zip(coarse.x.iter().copied()).collect()
-    };
-    assert_eq!(fine.set_reals(&base(&coarse)), Status::Ok);
-    assert!(fine.initialize() <= Status::Warning, "{}", fine.log.text());
-    let mut run = NozzleRun {
-        e_a: 0.0,
-        e_b: 0.0,
-        e_b_late: 0.0,
-        e_a_late: 0.0,
-    };
-    // The plants' outputs as the controller's inputs.
-    let feed = |c: &mut Fmu<Controller>, coarse: &Coarse, fine: &mut Fmu<FineStage>| {
-        let measured = coarse.outputs();
-        let pairs: Vec<(&str, f64)> = measured.iter().map(|(n, v)| (n.as_str(), *v)).collect();
-        assert_eq!(c.set_reals(&pairs), Status::Ok);
-        let plate: Vec<(&str, f64)> = PLATE.iter().map(|n| (*n, fine.get(n))).collect();
-        assert_eq!(c.set_reals(&plate), Status::Ok);
-    };
-    // The controller's commands, and the errors of the same evaluation.
-    let mut read = |c: &mut Fmu<Controller>, t: f64| {
-        let tau = ["tau_1", "tau_2", "tau_3", "tau_4"].map(|n| c.get(n));
-        let legs: Vec<(&'static str, f64)> = LEGS.iter().map(|n| (*n, c.get(n))).collect();
-        let e_b = c.get("e_B");
-        run.e_a = run.e_a.max(c.get("e_A"));
-        run.e_b = run.e_b.max(e_b);
-        if t >= 1.0 {
-            run.e_b_late = run.e_b_late.max(e_b);
+/// A parameter value as the master sets it.
+fn setting(target: &str, value: String) -> ParamSetting {
+    let (component, variable) = target
+        .split_once('.')
+        .unwrap_or_else(|| panic!("{target} is not Component.variable"));
+    ParamSetting {
+        target: VarRef::new(component, variable),
+        value,
+        declared: None,
+        origin: "test".into(),
+    }
+}
+
+/// What a run records besides the extra channels asked for.
+const CHANNELS: [&str; 12] = [
+    "Coarse.x_A",
+    "Coarse.y_A",
+    "Fine.x_B",
+    "Fine.y_B",
+    "Controller.x_ref",
+    "Controller.y_ref",
+    "Controller.e_A",
+    "Controller.e_B",
+    "Controller.tau_1",
+    "Controller.tau_2",
+    "Controller.tau_3",
+    "Controller.tau_4",
+];
+
+impl Printer {
+    /// The printer system with its own values (no wind, the spiral at 0.1 m/s, every
+    /// controller term on but the H-infinity one) and `hardware`, under Gauss-Seidel.
+    pub fn new(hardware: Hardware) -> Self {
+        let mut p = Printer {
+            settings: Vec::new(),
+            algorithm: Algorithm::GaussSeidel,
+            controller_first: false,
+            channels: CHANNELS.iter().map(|c| c.to_string()).collect(),
+        };
+        if hardware == Hardware::Ideal {
+            for (target, value) in IDEAL {
+                p = p.set(target, value);
+            }
         }
-        if t >= 10.0 {
-            run.e_a_late = run.e_a_late.max(c.get("e_A"));
+        p
+    }
+
+    /// Sets `target` (`Component.variable`) to `value`.
+    pub fn set(mut self, target: &str, value: impl ToString) -> Self {
+        self.settings.push(setting(target, value.to_string()));
+        self
+    }
+
+    /// The Controller's track and speed [m/s].
+    pub fn track(self, track: &str, speed: f64) -> Self {
+        self.set("Controller.trajectory", track)
+            .set("Controller.speed", speed)
+    }
+
+    /// Applies the shipped scenario `name` (`systems/scenarios/NAME.ssv`).
+    pub fn scenario(mut self, name: &str) -> Self {
+        let file = root().join(format!("systems/scenarios/{name}.ssv"));
+        let set = cosim::ssp::load_system_parameters(&file)
+            .unwrap_or_else(|e| panic!("scenario {name}: {e}"));
+        self.settings.extend(set);
+        self
+    }
+
+    /// The master's algorithm.
+    pub fn algorithm(mut self, algorithm: Algorithm) -> Self {
+        self.algorithm = algorithm;
+        self
+    }
+
+    /// Gauss-Seidel with the Controller stepped first (then the plants, then the Sensors):
+    /// the master's other order.
+    pub fn controller_first(mut self) -> Self {
+        self.controller_first = true;
+        self
+    }
+
+    /// Also records `channels` (`Component.variable`).
+    pub fn record(mut self, channels: &[&str]) -> Self {
+        self.channels.extend(channels.iter().map(|c| c.to_string()));
+        self
+    }
+
+    /// The simulation of `duration` [s], with `wrap` given each slave (component name,
+    /// in-process slave) to put something of its own around it.
+    pub fn simulation_with(
+        &self,
+        duration: f64,
+        mut wrap: impl FnMut(&str, Box<dyn Slave>) -> Box<dyn Slave>,
+    ) -> Simulation {
+        let file = root().join("systems/printer.ssd");
+        let system = SystemDescription::load(&file).unwrap_or_else(|e| panic!("{e}"));
+        let mut components: Vec<Component> = system
+            .components
+            .iter()
+            .map(|c| {
+                let slave: Box<dyn Slave> = match c.name.as_str() {
+                    "Coarse" => Box::new(InProcess::<CoarseStage>::new(&c.name)),
+                    "Fine" => Box::new(InProcess::<FineStage>::new(&c.name)),
+                    "Sensors" => Box::new(InProcess::<Sensors>::new(&c.name)),
+                    "Controller" => Box::new(InProcess::<Controller>::with_resources(
+                        &c.name,
+                        Some(resources()),
+                    )),
+                    other => panic!("the printer system has an unknown component {other}"),
+                };
+                Component {
+                    name: c.name.clone(),
+                    slave: wrap(&c.name, slave),
+                }
+            })
+            .collect();
+        if self.controller_first {
+            // The order rule takes the first slave in declaration order whose inputs do not
+            // feed through: the Controller, once it is declared first.
+            let at = components.iter().position(|c| c.name == "Controller");
+            let c = components.remove(at.expect("a Controller"));
+            components.insert(0, c);
         }
-        (tau, legs)
-    };
-    let step_controller = |c: &mut Fmu<Controller>, t: f64| {
-        let status = c.inst.do_step(t, STEP);
-        assert!(status <= Status::Warning, "{}", c.log.text());
-    };
-    feed(c, &coarse, &mut fine);
-    let mut commands = read(c, 0.0);
-    for k in 0..(duration / STEP).round() as usize {
-        let t = k as f64 * STEP;
-        if order == Order::SameInstant {
-            feed(c, &coarse, &mut fine);
-            commands = read(c, t);
-            step_controller(c, t);
-        } else {
-            coarse.advance(commands.0, t, STEP);
+        let params: Vec<ParamSetting> = system
+            .parameters
+            .iter()
+            .chain(&self.settings)
+            .cloned()
+            .collect();
+        let experiment = Experiment {
+            start: 0.0,
+            stop: duration,
+            step: STEP,
+            algorithm: self.algorithm,
+        };
+        let sim = Simulation::new(components, &system.connections, &params, experiment)
+            .unwrap_or_else(|e| panic!("{e}"));
+        if self.controller_first {
+            let first = &sim.names()[sim.order()[0]];
+            assert_eq!(first, "Controller", "the master's order");
         }
-        assert_eq!(fine.set_reals(&base(&coarse)), Status::Ok);
-        assert_eq!(fine.set_reals(&commands.1), Status::Ok);
-        assert!(
-            fine.inst.do_step(t, STEP) <= Status::Warning,
-            "{}",
-            fine.log.text()
-        );
-        if order == Order::SameInstant {
-            coarse.advance(commands.0, t, STEP);
-        } else {
-            feed(c, &coarse, &mut fine);
-            step_controller(c, t);
-            commands = read(c, t + STEP);
+        sim
+    }
+
+    /// Runs `duration` [s] and returns what was recorded at every communication point.
+    pub fn run(&self, duration: f64) -> Run {
+        self.run_with(duration, |_, slave| slave)
+    }
+
+    /// [`Printer::run`] with slaves wrapped as in [`Printer::simulation_with`].
+    pub fn run_with(
+        &self,
+        duration: f64,
+        wrap: impl FnMut(&str, Box<dyn Slave>) -> Box<dyn Slave>,
+    ) -> Run {
+        let mut sim = self.simulation_with(duration, wrap);
+        let points = sim.steps() + 1;
+        let mut series =
+            TimeSeries::new(self.channels.clone(), 1, points as usize + 1).expecting(points);
+        let result = sim.run(&mut [&mut series], &AtomicBool::new(false));
+        if let Err(e) = result {
+            panic!("the printer run failed: {e}");
+        }
+        Run {
+            series: series.into_series(),
         }
     }
-    run
+}
+
+/// What a run recorded: the plants' positions, the reference, the commands, and the extra
+/// channels, at every communication point.
+pub struct Run {
+    /// The recorded channels.
+    pub series: Series,
+}
+
+impl Run {
+    /// The values of `name` (`Component.variable`, recorded).
+    pub fn channel(&self, name: &str) -> &[f64] {
+        self.series
+            .channel(name)
+            .unwrap_or_else(|| panic!("{name} was not recorded"))
+    }
+
+    /// The communication points [s].
+    pub fn time(&self) -> &[f64] {
+        self.series.time()
+    }
+
+    /// The last value of `name`.
+    pub fn last(&self, name: &str) -> f64 {
+        *self.channel(name).last().expect("a point")
+    }
+
+    /// The true error of the position `(x, y)` of a plant against the reference, per point.
+    fn error(&self, x: &str, y: &str) -> Vec<f64> {
+        let (x, y) = (self.channel(x), self.channel(y));
+        let (xr, yr) = (
+            self.channel("Controller.x_ref"),
+            self.channel("Controller.y_ref"),
+        );
+        (0..x.len())
+            .map(|k| (x[k] - xr[k]).hypot(y[k] - yr[k]))
+            .collect()
+    }
+
+    /// The coarse error |(x_A - x_ref, y_A - y_ref)| per point [m].
+    pub fn coarse_error(&self) -> Vec<f64> {
+        self.error("Coarse.x_A", "Coarse.y_A")
+    }
+
+    /// The nozzle error |(x_B - x_ref, y_B - y_ref)| per point [m].
+    pub fn nozzle_error(&self) -> Vec<f64> {
+        self.error("Fine.x_B", "Fine.y_B")
+    }
+
+    /// The largest of `values` from `from` [s] on.
+    pub fn max_from(&self, values: &[f64], from: f64) -> f64 {
+        self.time()
+            .iter()
+            .zip(values)
+            .filter(|(t, _)| **t >= from - 1e-9)
+            .map(|(_, v)| *v)
+            .fold(0.0, f64::max)
+    }
+
+    /// Largest coarse error [m].
+    pub fn max_coarse(&self) -> f64 {
+        self.max_from(&self.coarse_error(), 0.0)
+    }
+
+    /// Largest nozzle error [m].
+    pub fn max_nozzle(&self) -> f64 {
+        self.max_from(&self.nozzle_error(), 0.0)
+    }
+
+    /// Smallest and largest drum torque command [N m].
+    pub fn torque_range(&self) -> (f64, f64) {
+        let mut range = (f64::MAX, f64::MIN);
+        for i in 1..=4 {
+            for &tau in self.channel(&format!("Controller.tau_{i}")) {
+                range = (range.0.min(tau), range.1.max(tau));
+            }
+        }
+        range
+    }
+}
+
+/// What [`Around`] puts around a call: it gets the call's name and must run the call once.
+pub type Hook = Box<dyn FnMut(&'static str, &mut dyn FnMut())>;
+
+/// A slave that forwards every call to the one it wraps, and runs the stepping loop's calls
+/// (get, set, step of Reals) inside a hook: for a test to watch them.
+pub struct Around {
+    /// The slave wrapped.
+    pub inner: Box<dyn Slave>,
+    /// The hook.
+    pub hook: Hook,
+}
+
+impl Around {
+    fn around(
+        &mut self,
+        call: &'static str,
+        f: impl FnOnce(&mut dyn Slave) -> SlaveResult,
+    ) -> SlaveResult {
+        let (inner, mut f) = (&mut self.inner, Some(f));
+        let mut result = Ok(());
+        (self.hook)(call, &mut || {
+            if let Some(f) = f.take() {
+                result = f(inner.as_mut());
+            }
+        });
+        result
+    }
+}
+
+impl Slave for Around {
+    fn description(&self) -> &SlaveDescription {
+        self.inner.description()
+    }
+    fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> SlaveResult {
+        self.inner.setup_experiment(start, stop)
+    }
+    fn enter_initialization_mode(&mut self) -> SlaveResult {
+        self.inner.enter_initialization_mode()
+    }
+    fn exit_initialization_mode(&mut self) -> SlaveResult {
+        self.inner.exit_initialization_mode()
+    }
+    fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> SlaveResult {
+        self.around("set_real", |s| s.set_real(vrs, values))
+    }
+    fn get_real(&mut self, vrs: &[u32], values: &mut [f64]) -> SlaveResult {
+        self.around("get_real", |s| s.get_real(vrs, values))
+    }
+    fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> SlaveResult {
+        self.inner.set_integer(vrs, values)
+    }
+    fn get_integer(&mut self, vrs: &[u32], values: &mut [i32]) -> SlaveResult {
+        self.inner.get_integer(vrs, values)
+    }
+    fn set_boolean(&mut self, vrs: &[u32], values: &[i32]) -> SlaveResult {
+        self.inner.set_boolean(vrs, values)
+    }
+    fn get_boolean(&mut self, vrs: &[u32], values: &mut [i32]) -> SlaveResult {
+        self.inner.get_boolean(vrs, values)
+    }
+    fn set_string(&mut self, vrs: &[u32], values: &[&str]) -> SlaveResult {
+        self.inner.set_string(vrs, values)
+    }
+    fn do_step(&mut self, time: f64, step: f64) -> SlaveResult {
+        self.around("do_step", |s| s.do_step(time, step))
+    }
+    fn terminate(&mut self) -> SlaveResult {
+        self.inner.terminate()
+    }
+    fn save_state(&mut self) -> Result<StateIndex, cosim::master::SlaveError> {
+        self.inner.save_state()
+    }
+    fn restore_state(&mut self, state: StateIndex) -> SlaveResult {
+        self.inner.restore_state(state)
+    }
+    fn release_state(&mut self, state: StateIndex) -> SlaveResult {
+        self.inner.release_state(state)
+    }
 }
