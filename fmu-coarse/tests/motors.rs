@@ -107,8 +107,11 @@ fn the_slew_rate_limit_makes_a_ramp() {
 fn non_positive_limits_and_a_negative_lag_are_refused_by_name() {
     for (name, value) in [
         ("motor_tau_max", 0.0),
+        ("motor_tau_max", -12_000.0),
+        ("motor_tau_rate_max", 0.0),
         ("motor_tau_rate_max", -1.0),
         ("motor_omega_max", 0.0),
+        ("motor_omega_max", -15.0),
         ("motor_time_constant", -1e-3),
     ] {
         let mut f = Fmu::<CoarseStage>::new(None);
@@ -116,4 +119,35 @@ fn non_positive_limits_and_a_negative_lag_are_refused_by_name() {
         assert_eq!(f.initialize(), Status::Error, "{name}");
         assert!(f.log.last().contains(name), "{}", f.log.last());
     }
+}
+
+#[test]
+fn the_speed_limit_holds_an_overspeeding_drum_within_its_analytic_bound() {
+    // Drum 1 is pulled 1500 N m above its holding torque. Beyond motor_omega_max the limiter
+    // takes K = I_m / max(T_m, 4 dt) per rad/s of overspeed away (dt the 0.5 ms sub-step),
+    // so the drum cannot pass omega_max + 1500 N m / K, the overspeed at which the limiter
+    // cancels the whole excess before the cable's tension, which only grows as the drum
+    // winds, takes any of it.
+    let run = |omega_max: f64| {
+        let mut f = coarse(&[("motor_omega_max", omega_max), ("motor_time_constant", 0.0)]);
+        let start = f.get("motor_torque_1");
+        let mut peak: f64 = 0.0;
+        let mut warned = false;
+        for _ in 0..20 {
+            torques(&mut f, [start + 1500.0, start, start, start]);
+            warned |= f.steps(1, H) == Status::Warning;
+            peak = peak.max(f.get("omega_m_1"));
+        }
+        (peak, warned, f.log.text())
+    };
+    let k = 1.0 / (4.0 * 5e-4);
+    let (free, _, _) = run(NONE);
+    let (held, warned, log) = run(1.0);
+    println!(
+        "drum 1 peak rate: {free:.3} rad/s free, {held:.3} rad/s at a 1 rad/s limit (bound {:.3})",
+        1.0 + 1500.0 / k
+    );
+    assert!(held > 1.0 && held <= 1.0 + 1500.0 / k, "{held}");
+    assert!(free > 2.0 * held, "{free}");
+    assert!(warned && log.contains("motor_omega_max = 1 rad/s"), "{log}");
 }

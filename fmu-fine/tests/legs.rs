@@ -76,7 +76,11 @@ fn the_force_limit_caps_the_delivered_force_and_is_reported() {
 
 #[test]
 fn a_non_positive_limit_and_a_negative_lag_are_refused_by_name() {
-    for (name, value) in [("leg_f_max", 0.0), ("leg_time_constant", -1e-3)] {
+    for (name, value) in [
+        ("leg_f_max", 0.0),
+        ("leg_f_max", -200.0),
+        ("leg_time_constant", -1e-3),
+    ] {
         let mut f = Fmu::<FineStage>::new(None);
         assert_eq!(f.set(name, value), Status::Ok);
         assert_eq!(f.initialize(), Status::Error, "{name}");

@@ -1,5 +1,7 @@
-//! The Sensors FMU through the export layer's harness: ideal pass-through, latency, the
-//! encoders' quantization, independence from the master's order, and bad parameters.
+//! The Sensors FMU through the export layer's harness: ideal pass-through, the noise each
+//! parameter sets (mean, sigma, whiteness at the sample rate, the seed), latency, the hold
+//! between samples, the encoders' quantization step, independence from the master's order,
+//! and bad parameters and inputs.
 
 use fmi_export::Status;
 use fmi_test::Fmu;
@@ -157,14 +159,21 @@ fn a_plant_clock_an_ulp_off_the_sampling_instant_changes_no_reading() {
 fn bad_parameters_are_refused_by_name() {
     for (name, value) in [
         ("tracker_noise", -1e-6),
-        ("tracker_rate", 0.0),
-        ("tracker_latency", -0.001),
-        ("encoder_counts", 0.0),
+        ("tracker_angle_noise", -1e-4),
         ("loadcell_noise", -1.0),
+        ("tracker_rate", 0.0),
+        ("tracker_rate", -100.0),
         ("encoder_rate", -5.0),
+        ("loadcell_rate", 0.0),
+        ("tracker_latency", -0.001),
+        ("encoder_latency", -1e-6),
+        ("loadcell_latency", -0.5),
+        ("encoder_counts", 0.0),
+        ("encoder_counts", -8192.0),
+        ("tracker_dropout_length", 0.0),
     ] {
         let mut f = Fmu::<Sensors>::new(None);
-        let status = if name == "encoder_counts" {
+        let status = if name == "encoder_counts" || name == "tracker_dropout_length" {
             let vr = f.vr(name);
             f.inst.set_integer(&[vr], &[value as i32])
         } else {
@@ -178,7 +187,179 @@ fn bad_parameters_are_refused_by_name() {
 
 #[test]
 fn a_nan_input_is_refused_by_name() {
-    let mut f = sensors(&[], false);
-    assert_eq!(f.set("tension_2", f64::NAN), Status::Error);
-    assert!(f.log.last().contains("tension_2"), "{}", f.log.last());
+    for name in ["tension_2", "x_B", "phi_m_4", "time_A"] {
+        let mut f = sensors(&[], false);
+        assert_eq!(f.set(name, f64::NAN), Status::Error);
+        assert!(
+            f.log.last().contains(&format!("{name} = NaN")),
+            "{}",
+            f.log.last()
+        );
+    }
+}
+
+/// Readings minus the truth of a resting plant over `n` steps, one tracker and load-cell
+/// sample per step (200 Hz, so every sample is seen): unit x, plate x, unit psi, plate zeta,
+/// load cell 1.
+fn errors(params: &[(&str, f64)], seed: i32, n: usize) -> Vec<[f64; 5]> {
+    let truth = [
+        ("x_A", 0.2),
+        ("x_B", -0.1),
+        ("psi_A", 0.01),
+        ("zeta_B", -0.02),
+        ("tension_1", 2e4),
+    ];
+    let mut f = Fmu::<Sensors>::new(None);
+    assert_eq!(f.set_reals(params), Status::Ok);
+    let vr = f.vr("sensor_seed");
+    assert_eq!(f.inst.set_integer(&[vr], &[seed]), Status::Ok);
+    assert_eq!(f.initialize(), Status::Ok, "{}", f.log.text());
+    (0..n)
+        .map(|k| {
+            let t = k as f64 * H;
+            let mut inputs = truth.to_vec();
+            inputs.extend([("time_A", t), ("time_B", t)]);
+            assert_eq!(f.set_reals(&inputs), Status::Ok);
+            assert_eq!(f.steps(1, H), Status::Ok);
+            std::array::from_fn(|i| f.get(&format!("{}_meas", truth[i].0)) - truth[i].1)
+        })
+        .collect()
+}
+
+/// Mean, standard deviation and the largest autocorrelation over lags 1..=10.
+fn statistics(x: &[f64]) -> (f64, f64, f64) {
+    let n = x.len() as f64;
+    let mean = x.iter().sum::<f64>() / n;
+    let var = x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n;
+    let worst = (1..=10)
+        .map(|lag| {
+            let r = x
+                .windows(lag + 1)
+                .map(|w| (w[0] - mean) * (w[lag] - mean))
+                .sum::<f64>();
+            (r / (n * var)).abs()
+        })
+        .fold(0.0, f64::max);
+    (mean, var.sqrt(), worst)
+}
+
+#[test]
+fn the_noise_has_the_parameters_sigma_and_bias_and_is_white_at_the_sample_rate() {
+    let (sd, angle, cell, bias) = (80e-6, 3e-4, 25.0, 150.0);
+    let params = [
+        ("tracker_noise", sd),
+        ("tracker_angle_noise", angle),
+        ("loadcell_noise", cell),
+        ("loadcell_bias", bias),
+        ("tracker_rate", 200.0),
+        ("loadcell_rate", 200.0),
+    ];
+    let n = 20_000;
+    let e = errors(&params, 3, n);
+    let column = |i: usize| e.iter().map(|r| r[i]).collect::<Vec<f64>>();
+    // 4-sigma bands of the estimates for n white samples: the mean within 4 sigma / sqrt(n),
+    // the standard deviation within 4 / sqrt(2 n) of its own, each autocorrelation within
+    // 4 / sqrt(n) of zero.
+    let sqrt_n = (n as f64).sqrt();
+    for (i, sigma, mean) in [
+        (0, sd, 0.0),
+        (1, sd, 0.0),
+        (2, angle, 0.0),
+        (3, angle, 0.0),
+        (4, cell, bias),
+    ] {
+        let (m, s, r) = statistics(&column(i));
+        println!(
+            "channel {i}: mean {m:.3e}, sigma {s:.3e} (set {sigma:.1e}), autocorrelation {r:.3}"
+        );
+        assert!(
+            (m - mean).abs() < 4.0 * sigma / sqrt_n,
+            "channel {i}: mean {m}"
+        );
+        assert!(
+            (s / sigma - 1.0).abs() < 4.0 / (2.0 * n as f64).sqrt(),
+            "channel {i}: sigma {s}"
+        );
+        assert!(r < 4.0 / sqrt_n, "channel {i}: autocorrelation {r}");
+    }
+    // The two trackers' noises are independent of each other.
+    let (a, b) = (column(0), column(1));
+    let cross = a.iter().zip(&b).map(|(x, y)| x * y).sum::<f64>() / (n as f64 * sd * sd);
+    assert!(cross.abs() < 4.0 / sqrt_n, "correlation {cross}");
+}
+
+#[test]
+fn the_same_seed_gives_the_same_readings_and_another_seed_others() {
+    let params = [("tracker_rate", 200.0)];
+    let bits = |seed| -> Vec<u64> {
+        errors(&params, seed, 200)
+            .iter()
+            .flat_map(|r| r.map(f64::to_bits))
+            .collect()
+    };
+    let (first, again, other) = (bits(5), bits(5), bits(6));
+    assert_eq!(first, again);
+    let same = first.iter().zip(&other).filter(|(a, b)| a == b).count();
+    assert_eq!(same, 0, "{same} readings alike under another seed");
+}
+
+#[test]
+fn a_slow_tracker_holds_each_sample_until_the_next() {
+    // 40 Hz: a new sample every 25 ms, every fifth communication step, shown one step
+    // later; no noise, so the reading is the ramp at the sample's instant.
+    let mut f = sensors(
+        &[
+            ("tracker_rate", 40.0),
+            ("tracker_latency", H),
+            ("tracker_noise", 0.0),
+        ],
+        false,
+    );
+    let mut changes = Vec::new();
+    let mut last = f64::NAN;
+    for k in 0..100 {
+        let t = k as f64 * H;
+        assert_eq!(f.set_reals(&[("x_B", 0.3 * t), ("time_B", t)]), Status::Ok);
+        assert_eq!(f.steps(1, H), Status::Ok);
+        let (reading, stamp) = (f.get("x_B_meas"), f.get("tracker_B_stamp"));
+        let expected = (t * 40.0 + 1e-9).floor() / 40.0;
+        assert!((stamp - expected).abs() < 1e-12, "at {t}: stamp {stamp}");
+        assert!((reading - 0.3 * stamp).abs() < 1e-12, "at {t}: {reading}");
+        if reading != last {
+            changes.push(t + H);
+            last = reading;
+        }
+    }
+    // Held between samples: it changes every 25 ms and at no other point.
+    for w in changes.windows(2).skip(1) {
+        assert!((w[1] - w[0] - 0.025).abs() < 1e-9, "{changes:?}");
+    }
+    assert_eq!(changes.len(), 20, "{changes:?}");
+}
+
+#[test]
+fn the_encoders_step_by_one_count_of_2_pi_over_encoder_counts() {
+    let counts = 4096;
+    let mut f = Fmu::<Sensors>::new(None);
+    let vr = f.vr("encoder_counts");
+    assert_eq!(f.inst.set_integer(&[vr], &[counts]), Status::Ok);
+    assert_eq!(f.initialize(), Status::Ok);
+    let q = std::f64::consts::TAU / f64::from(counts);
+    let mut levels = Vec::new();
+    // 0.2 rad/s: 0.65 counts per 5 ms step, so that every count appears.
+    for k in 0..400 {
+        let t = k as f64 * H;
+        assert_eq!(
+            f.set_reals(&[("phi_m_3", 0.2 * t), ("time_A", t)]),
+            Status::Ok
+        );
+        assert_eq!(f.steps(1, H), Status::Ok);
+        levels.push(f.get("phi_m_3_meas"));
+    }
+    levels.dedup();
+    for w in levels.windows(2) {
+        assert!((w[1] - w[0] - q).abs() < 1e-12, "{} -> {}", w[0], w[1]);
+    }
+    // From 0 to 0.2 rad/s over 2 s: about 0.4 rad, 260 counts.
+    assert!(levels.len() > 250, "{}", levels.len());
 }

@@ -1,0 +1,105 @@
+//! The accuracy goal: the nozzle within 1 mm on all four tracks at 0.1, 0.3 and 0.5 m/s, in
+//! turbulent wind, with the anchors misaligned by up to 0.5 m, the support deflecting, the
+//! realistic instruments and drives, and more than one set of seeds (wind, instrument noise
+//! and misalignment each differ between the set-ups). The printer system in-process, each
+//! track from its start to a second after its end.
+//!
+//! Judged, as the campaigns judge it, from the end of the start-up on: a misaligned set-up
+//! starts with the controller's pre-tension off the plant's balance, and the first second's
+//! transient, which a printer waits out before it prints, takes the nozzle further (within
+//! the 5 mm the requirement accepts).
+
+mod common;
+
+use common::{Hardware, Printer};
+use fmu_controller::trajectory::{TrackKind, Trajectory};
+
+/// One set of seeds: the wind's, the instruments' and the misalignment (anchor_dx_i,
+/// anchor_dy_i) [m].
+struct Setup {
+    wind_seed: i32,
+    sensor_seed: i32,
+    dx: [f64; 4],
+    dy: [f64; 4],
+}
+
+/// Two set-ups whose anchors are off by up to 0.5 m in each axis, in different directions.
+const SETUPS: [Setup; 2] = [
+    Setup {
+        wind_seed: 1,
+        sensor_seed: 1,
+        dx: [0.5, -0.32, 0.21, -0.47],
+        dy: [-0.41, 0.36, -0.5, 0.12],
+    },
+    Setup {
+        wind_seed: 7,
+        sensor_seed: 4,
+        dx: [-0.28, 0.5, -0.44, 0.09],
+        dy: [0.33, -0.15, 0.48, -0.5],
+    },
+];
+
+/// The end of the start-up [s].
+const START: f64 = 1.0;
+
+/// Runs every track at `speed` on set-up `k`; asserts the goal and prints each run's figures.
+fn goal(speed: f64, k: usize) {
+    let s = &SETUPS[k];
+    let mut failed = Vec::new();
+    for kind in TrackKind::ALL {
+        let track = kind.name();
+        let duration = Trajectory::new(kind, speed).expect("in range").duration() + 1.0;
+        let mut p = Printer::new(Hardware::Realistic)
+            .track(track, speed)
+            .set("Controller.enable_hinf", true)
+            .set("Coarse.wind_mode", "model")
+            .set("Coarse.wind_seed", s.wind_seed)
+            .set("Coarse.deflection_enabled", true)
+            .set("Sensors.sensor_seed", s.sensor_seed);
+        for i in 0..4 {
+            p = p
+                .set(&format!("Coarse.anchor_dx_{}", i + 1), s.dx[i])
+                .set(&format!("Coarse.anchor_dy_{}", i + 1), s.dy[i]);
+        }
+        let run = p.run(duration);
+        let (coarse, nozzle) = (run.max_coarse(), run.nozzle_error());
+        let (start_up, printing) = (run.max_from(&nozzle, 0.0), run.max_from(&nozzle, START));
+        println!(
+            "set-up {k}, {track} at {speed} m/s, {duration:.0} s: coarse max {:.2} mm, \
+             nozzle max {:.3} mm, from {START} s on {:.3} mm",
+            coarse * 1e3,
+            start_up * 1e3,
+            printing * 1e3
+        );
+        // The coarse stage keeps the unit inside the platform's +-0.1 m compensation range;
+        // the fine stage holds the nozzle within the requirement once the start-up is over.
+        if !(coarse < 0.1 && printing <= 1e-3 && start_up <= 5e-3) {
+            failed.push(format!(
+                "{track}: coarse {coarse} m, nozzle {start_up} m ({printing} m from {START} s)"
+            ));
+        }
+    }
+    assert!(failed.is_empty(), "set-up {k} at {speed} m/s: {failed:?}");
+}
+
+#[test]
+fn the_nozzle_stays_within_1_mm_at_0_1_m_s_set_up_0() {
+    goal(0.1, 0);
+}
+
+#[test]
+fn the_nozzle_stays_within_1_mm_at_0_1_m_s_set_up_1() {
+    goal(0.1, 1);
+}
+
+#[test]
+fn the_nozzle_stays_within_1_mm_at_0_3_m_s() {
+    goal(0.3, 0);
+    goal(0.3, 1);
+}
+
+#[test]
+fn the_nozzle_stays_within_1_mm_at_0_5_m_s() {
+    goal(0.5, 0);
+    goal(0.5, 1);
+}
