@@ -1,5 +1,5 @@
-"""Run the printer system (CoarseStage, FineStage, Controller) in three masters that share nothing
-but the FMUs and the project's SSP file, and read every result into the same shape:
+"""Run the printer system (CoarseStage, FineStage, Sensors, Controller) in three masters that share
+nothing but the FMUs and the project's SSP file, and read every result into the same shape:
 
 - the orchestrator (`orchestrator run --ssp ... --algorithm jacobi|gauss-seidel`), from its CSV;
 - libcosim (libcosimpy), which reads the same SystemStructure.ssd itself;
@@ -29,17 +29,21 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 FMU_DIR = pathlib.Path(os.environ.get("FMU_DIR", ROOT / "target" / "fmu"))
 SSP = FMU_DIR / "printer.ssp"
 H = 0.005  # the system's communication step (the SSD's OSP annotation says the same)
-COMPONENTS = ["Coarse", "Fine", "Controller"]  # declaration order in the SSD
+COMPONENTS = ["Coarse", "Fine", "Sensors", "Controller"]  # declaration order in the SSD
 
-# The spiral at 0.3 m/s with the seeded turbulence, H-infinity off (its design file does not
-# exist yet), every other controller at its default (on). Given to every tool explicitly: the
-# orchestrator's scenarios exist only in the orchestrator.
+# The spiral at 0.3 m/s with the seeded turbulence, H-infinity off, every other controller at
+# its default (on), the realistic instruments and drives (the FMUs' defaults). Given to every
+# tool explicitly: the orchestrator's scenarios exist only in the orchestrator.
 PARAMS = {
     "Controller": {"trajectory": "spiral", "speed": 0.3, "enable_hinf": False},
     # Every anchor misaligned, so the Controller's anchor identification (identify_anchors, on
     # by default) has something to find and its outputs are signals, not rounding noise.
     "Coarse": {"wind_mode": "model", "anchor_dx_1": 0.2, "anchor_dy_2": 0.1, "anchor_dy_3": -0.15,
                "anchor_dx_4": -0.1},
+    # The encoders' quantization is the loop's one discontinuity: with 8192 counts the last-bit
+    # differences of the masters' step sizes flip a count (0.77 mrad) now and then, and the
+    # loop carries that on, far above rounding. At 2^30 counts a flip is a few nrad.
+    "Sensors": {"encoder_counts": 1 << 30},
 }
 
 NS = {
@@ -87,6 +91,30 @@ def write_system(directory, params=PARAMS, ssp=SSP):
         assert n == 1, f"component {comp} not found in {ssp}"
     path.write_text(text)
     return path
+
+
+def scenario_params(name):
+    """A shipped scenario, systems/scenarios/NAME.ssv, as {component: {variable: value}} with the
+    values typed as the file declares them (for write_system and the orchestrator's --param)."""
+    root = ET.parse(ROOT / "systems" / "scenarios" / f"{name}.ssv").getroot()
+    out = {}
+    for p in root.iter(f"{{{NS['ssv']}}}Parameter"):
+        comp, var = p.get("name").split(".", 1)
+        (value,) = list(p)
+        kind, text = value.tag.split("}")[1], value.get("value")
+        out.setdefault(comp, {})[var] = {"Real": float, "Integer": int, "Boolean": lambda x: x == "true",
+                                         "String": str}[kind](text)
+    return out
+
+
+def nozzle_error(run):
+    """The true nozzle error |(x_B - x_ref, y_B - y_ref)| of a run at every point (m)."""
+    return np.hypot(run["Fine.x_B"] - run["Controller.x_ref"], run["Fine.y_B"] - run["Controller.y_ref"])
+
+
+def coarse_error(run):
+    """The true coarse error |(x_A - x_ref, y_A - y_ref)| at every point (m)."""
+    return np.hypot(run["Coarse.x_A"] - run["Controller.x_ref"], run["Coarse.y_A"] - run["Controller.y_ref"])
 
 
 def read_system(ssd):
@@ -270,7 +298,7 @@ def run_fmpy_master(ssd, stop, params=PARAMS, step=H, times=None):
 
     Each step (Jacobi, libcosim's fixed-step algorithm): every slave steps from the inputs set at
     the last communication point; then every output is read (the row at t + h: a feedthrough
-    output such as the Controller's tau is the one computed with the step's own inputs); then
+    output such as the Sensors' readings is the one computed with the step's own inputs); then
     the inputs are set from them for the next step. Communication points t_k = k / (1/h), the
     step h exactly, as the orchestrator computes them; or `times` (0, t_1, ..., t_n) with the
     step sizes their differences, which with libcosim's times replays libcosim's run.
@@ -283,7 +311,9 @@ def run_fmpy_master(ssd, stop, params=PARAMS, step=H, times=None):
             slaves[name] = Slave(name, comps[name])
         for name, s in slaves.items():
             s.wire([(dv, slaves[sc], slaves[sc].real_out.index(sv)) for (sc, sv), (dc, dv) in conns if dc == name])
-        order = [slaves[n] for n in COMPONENTS]  # Coarse and Fine have no feedthrough: plants first
+        # The SSD's order: the plants (no feedthrough), the instruments (whose readings feed
+        # through), the Controller (none).
+        order = [slaves[n] for n in COMPONENTS]
         n_steps = round(stop / step)
         rate = round(1 / step)
         if times is None:  # the orchestrator's grid: t_k = k / (1/h), every step h exactly
@@ -341,7 +371,7 @@ def common_columns(a, b):
 
 # ------------------------------------------------------- FMI cross-check folders (fmi-cross-check)
 
-FMU_OF = {"Coarse": "CoarseStage", "Fine": "FineStage", "Controller": "Controller"}
+FMU_OF = {"Coarse": "CoarseStage", "Fine": "FineStage", "Sensors": "Sensors", "Controller": "Controller"}
 # The rules cap every file but the FMU at 1 MB, so the references hold the outputs a user
 # checks first (pose, tensions, commands, errors) over 5 s (1001 rows, full double precision).
 CROSS_CHECK_STOP = 5.0
@@ -349,6 +379,8 @@ REFERENCE_OUTPUTS = {
     "Coarse": ["x_A", "y_A", "z_A", "phi_A", "theta_A", "psi_A", "tension_1", "tension_2", "tension_3", "tension_4",
                "omega_m_1", "F_wind_x", "F_wind_y"],
     "Fine": ["x_B", "y_B", "z_B", "alpha_B", "beta_B", "zeta_B", *(f"leg_length_{i}" for i in range(1, 7))],
+    "Sensors": ["x_A_meas", "y_A_meas", "psi_A_meas", "tracker_A_stamp", "x_B_meas", "y_B_meas", "zeta_B_meas",
+                "tracker_B_stamp", "phi_m_1_meas", "encoder_stamp", "tension_1_meas", "loadcell_stamp", "frame_time"],
     "Controller": [*(f"tau_{i}" for i in range(1, 5)), *(f"f_{i}" for i in range(1, 7)), "x_ref", "y_ref", "e_A",
                    "e_B"],
 }
@@ -381,7 +413,7 @@ def write_csv(path, names, columns):
 
 
 def write_cross_check_repo(dest, run, ssd, stop=CROSS_CHECK_STOP):
-    """A vendor tree in the modelica/fmi-cross-check layout for the three FMUs, from an
+    """A vendor tree in the modelica/fmi-cross-check layout for the four FMUs, from an
     orchestrator Jacobi run of the printer system (`run`, at least `stop` s long):
 
         fmus/2.0/cs/linux64/fmi-export/0.1.0/<Model>/

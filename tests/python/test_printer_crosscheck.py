@@ -1,11 +1,13 @@
-"""The printer system in third-party tools (issue 8): libcosim and fmpy run the project's three
-FMUs and its SSP file, and give the orchestrator's results.
+"""The printer system in third-party tools (issue 8): libcosim and fmpy run the project's four
+FMUs (the plants, the instruments, the controller) and its SSP file, and give the
+orchestrator's results.
 
 Settings, the same in every tool: the spiral at 0.3 m/s with the seeded turbulence
 (Controller.trajectory = "spiral", Controller.speed = 0.3, Coarse.wind_mode = "model"),
-H-infinity off (its design file does not exist yet), the other controllers at their default
-(on), 5 ms, 60 s (12 000 steps). They are written into the shipped SystemStructure.ssd as SSP
-ParameterBindings, so libcosim and the orchestrator read the same file.
+misaligned anchors, H-infinity off, the other controllers at their default (on), the realistic
+instruments and drives, 5 ms, 60 s (12 000 steps). They are written into the shipped
+SystemStructure.ssd as SSP ParameterBindings, so libcosim and the orchestrator read the same
+file.
 
 1. libcosim (`CosimExecution.from_ssp_file`) runs that SSD; every common output agrees with
    `orchestrator run --algorithm jacobi` at every communication point. (The shipped SSD with the
@@ -15,14 +17,20 @@ ParameterBindings, so libcosim and the orchestrator read the same file.
    step sizes: that is what the residual between libcosim and the orchestrator is.
 3. fmpy's simulate_fmu runs each FMU alone with its inputs recorded from an orchestrator run
    (Jacobi and Gauss-Seidel) and gives that run's outputs.
-4. Negative checks: a one-step lag (Gauss-Seidel against Jacobi, or fmpy fed the Gauss-Seidel
-   inputs one step late) and a missed parameter (no wind binding) are far outside the tolerance.
+4. Negative checks: a one-step lag (Gauss-Seidel against Jacobi) and a missed parameter (no wind
+   binding) are far outside the tolerance. And a positive one: the Controller, a sampled
+   controller, gives the same outputs bit for bit whether its inputs arrive as a Gauss-Seidel or
+   as a Jacobi master hands them over.
 5. FMI cross-check folders (modelica/fmi-cross-check layout) generated from the Jacobi run pass
    `python -m fmpy.cross_check.validate_vendor_repo`, which also fails a broken one.
+6. The issue's master check: on the default scenario the nozzle stays within 1 mm under the
+   orchestrator's Gauss-Seidel and Jacobi masters and in libcosim.
 
-The whole file takes about 20 s (every system run is the full 60 s; the orchestrator does 60 s
-in 0.6 s, libcosim and the fmpy master in about 1 s; the cross-check folders hold 5 s).
+The whole file takes about 45 s (every system run is the full 60 s; the orchestrator does 60 s
+in about 1 s, libcosim and the fmpy master in about 2 s; the cross-check folders hold 5 s).
 """
+
+import functools
 
 import numpy as np
 import pytest
@@ -39,18 +47,16 @@ N = round(STOP / pt.H) + 1  # rows: t = 0 and the end of each of the 12 000 step
 # Why this scale: the bugs a cross-check must catch (a row recorded one step early or late, an
 # input from the wrong step, a connection lagging by one step, a parameter not applied) move a
 # signal by about one step's change or more, whatever its unit; measured below, Gauss-Seidel
-# against Jacobi (which differ only in which connections lag one step) is 0.18 to 340 step
-# changes on every closed-loop output. What the masters may differ by is rounding: libcosim and
-# fmpy step by t(n+1) - t(n) (integer nanoseconds, resp. (n+1) h - n h), up to 7e-15 s off the
-# orchestrator's exact h. Measured over the 60 s: at most 4.5e-10 of a step's change up to
-# t = 50.7 s; then z_A, which had been equal to the last bit, differs by ulps (6.4e-15 m at
-# most, 29 ulps of 1.5 m), and through the stiff crane cable (3.8 MN/m: one ulp of z_A is 8e-10 N)
-# so do crane_tension (2.7e-8 N of 2500 N) and vz_A (8e-13 m/s). These three barely move (z_A by
-# 1e-9 m per step), so in units of their step change they are the worst columns: 6.2e-6, 5.6e-6,
-# 4.3e-6; every other column stays below 3.1e-9. (With the misaligned anchors of pt.PARAMS and
-# their identification the worst libcosim column is the pre-tension on the identified anchors,
-# 5.4e-6.)
-# 1e-4 is 16 times the worst measured residual and 1800 times below the smallest lag.
+# against Jacobi (which differ only in which connections lag one step) is at least 0.023 of a
+# step's change on every closed-loop output of the plants and the Controller. What the masters
+# may differ by is rounding: libcosim and fmpy step by t(n+1) - t(n) (integer nanoseconds, resp.
+# (n+1) h - n h), up to 7e-15 s off the orchestrator's exact h. Measured over the 60 s: the worst
+# columns are those that barely move, z_A (1e-9 m per step) and through the stiff crane cable
+# (3.8 MN/m: one ulp of z_A is 8e-10 N) crane_tension and vz_A: 8.8e-6, 8.5e-6, 6.5e-6 of their
+# step change; every other column stays below 4.8e-6, the instruments' readings below 1.7e-6.
+# (The encoders are set to 2^30 counts in pt.PARAMS: at their 8192 the rounding flips a count
+# now and then, a discontinuity the loop carries on to some tenths of a step's change.)
+# 1e-4 is 11 times the worst measured residual and 230 times below the smallest lag.
 # A column that never changes (H-infinity off, deflection off) must agree exactly.
 TOL = 1e-4
 
@@ -78,6 +84,16 @@ def assert_agree(ref, other, columns, label):
     bad = {c: fr[c] for c in columns if fr[c] > TOL}
     assert not bad, f"{label}: outside {TOL} of a step's change: {bad}"
     return fr
+
+
+@functools.cache
+def outputs_of(kind):
+    """Every output of FMI type `kind` ("Real", "Boolean") of the printer's FMUs, as Comp.var."""
+    cols = []
+    for comp, model in pt.FMU_OF.items():
+        md = read_model_description(str(pt.FMU_DIR / f"{model}.fmu"))
+        cols += [f"{comp}.{v.name}" for v in md.modelVariables if v.causality == "output" and v.type == kind]
+    return tuple(cols)
 
 
 # ------------------------------------------------------------------------------ fixtures
@@ -120,14 +136,14 @@ def test_the_bindings_written_for_libcosim_are_the_orchestrators_param_flags(ssd
     # and every setting took effect: the spiral at 0.3 m/s (path length 0.3 m/s x 60 s less the
     # ramp-in: 17.86 m; the default 0.1 m/s would give a third), the turbulence (zero when off),
     # H-infinity off, the PI and feed-forward on, the unit tracking within 5 mm on the misaligned
-    # anchors (measured 4.1 mm, in the first seconds while the identification converges).
+    # anchors (the largest error in the first seconds, while the identification converges).
     path = np.sum(np.hypot(np.diff(jacobi["Controller.x_ref"]), np.diff(jacobi["Controller.y_ref"])))
     assert 17.5 < path < 18.0, path
     assert np.max(np.hypot(jacobi["Coarse.F_wind_x"], jacobi["Coarse.F_wind_y"])) > 50.0
     for i in range(1, 5):
         assert not jacobi[f"Controller.tau_hinf_{i}"].any()
         assert np.ptp(jacobi[f"Controller.tau_pi_{i}"]) > 1.0 and np.ptp(jacobi[f"Controller.tau_ff_{i}"]) > 1.0
-    assert jacobi["Controller.e_A"].max() < 5e-3
+    assert pt.coarse_error(jacobi).max() < 5e-3
 
 
 # -------------------------------------------------------------------- 1. libcosim vs Jacobi
@@ -138,13 +154,15 @@ def test_libcosim_runs_the_projects_ssp_and_matches_orchestrator_jacobi(jacobi, 
     assert len(libcosim["time_ns"]) == N and len(jacobi["time"]) == N
     assert np.array_equal(np.round(jacobi["time"] * 1e9).astype(np.int64), libcosim["time_ns"])
     cols = pt.common_columns(jacobi, libcosim)
-    # Every Real output of the three FMUs (libcosim's time series holds Reals only).
-    assert len(cols) == 102, len(cols)
+    # Every Real output of the four FMUs (libcosim's time series holds Reals only).
+    assert sorted(cols) == sorted(outputs_of("Real")), len(cols)
     fr = assert_agree(jacobi, libcosim, cols, "libcosim vs orchestrator jacobi")
     assert 0 < max(fr.values())  # not the same run twice: the step-size rounding shows
-    # The two Booleans at the last point (no cable went slack, the legs stayed in stroke).
+    # The Booleans at the last point; no cable went slack, the legs stayed in stroke.
+    for b in outputs_of("Boolean"):
+        assert libcosim[f"{b}@end"] == jacobi[b][-1], b
     for b in ("Coarse.slack", "Fine.stroke_exceeded"):
-        assert libcosim[f"{b}@end"] == jacobi[b][-1] == 0.0
+        assert jacobi[b][-1] == 0.0, b
 
 
 def test_libcosim_initial_values_on_the_shipped_ssd_equal_the_bindings(libcosim, work):
@@ -153,7 +171,7 @@ def test_libcosim_initial_values_on_the_shipped_ssd_equal_the_bindings(libcosim,
     plain = pt.write_system(work / "plain", params={})
     res, _ = pt.run_libcosim(plain, STOP, initial_values=pt.PARAMS)
     cols = pt.common_columns(libcosim, res)
-    assert len(cols) == 104  # 102 Real series and the 2 Booleans at the end
+    assert len(cols) == len(outputs_of("Real")) + len(outputs_of("Boolean"))  # the Booleans at the end
     assert all(np.array_equal(res[c], libcosim[c]) for c in cols)
 
 
@@ -166,7 +184,7 @@ def test_the_libcosim_residual_is_its_step_sizes(ssd, jacobi, libcosim):
     assert np.any(h != pt.H) and np.max(np.abs(h - pt.H)) < 1e-14
     replay, _ = pt.run_fmpy_master(ssd, STOP, times=libcosim["time"])
     cols = pt.common_columns(libcosim, replay)
-    assert len(cols) == 102
+    assert len(cols) == len(outputs_of("Real"))
     diff = {c: float(np.max(np.abs(replay[c] - libcosim[c]))) for c in cols}
     assert max(diff.values()) == 0.0, {c: d for c, d in diff.items() if d}
 
@@ -180,7 +198,7 @@ def test_fmpy_master_gives_orchestrator_jacobi_bit_for_bit(ssd, jacobi):
     mine, _ = pt.run_fmpy_master(ssd, STOP)
     assert np.array_equal(mine["time"], jacobi["time"])
     cols = pt.common_columns(jacobi, mine)
-    assert len(cols) == 104  # the 102 Reals and the 2 Booleans
+    assert sorted(cols) == sorted(outputs_of("Real") + outputs_of("Boolean"))
     diff = {c: float(np.max(np.abs(mine[c] - jacobi[c]))) for c in cols}
     print("fmpy master vs orchestrator jacobi: max |diff| over all columns", max(diff.values()))
     assert max(diff.values()) == 0.0, {c: d for c, d in diff.items() if d}
@@ -191,31 +209,37 @@ def test_fmpy_master_gives_orchestrator_jacobi_bit_for_bit(ssd, jacobi):
 
 def test_a_one_step_lag_is_far_outside_the_tolerance(jacobi, gauss_seidel):
     # Gauss-Seidel is Jacobi with the plants' outputs reaching the Fine stage and the
-    # Controller one step earlier: the size of a one-step-lag bug. On every output of the
-    # closed loop it is at least 0.18 of a step's change (1800 TOL); the open-loop ones
-    # (reference, wind, H-infinity off, deflection off) are identical.
+    # instruments one step earlier: the size of a one-step-lag bug in the plants' coupling.
+    # (The Controller samples the frame of each step's start, so it reads the same frames under
+    # both, but for the encoders' and load cells' samples, 4 ms older under Jacobi.) On every
+    # output of the plants and the Controller that the loop closes through it is at least 0.02
+    # of a step's change (200 TOL); the open-loop ones (reference, wind, H-infinity off,
+    # deflection off, the clocks and the trackers' stamps, flags that never rose) are identical.
     # The identified anchor offsets, and the pre-tension computed on them, jump by the
     # misalignment in the first step (the identification's calibration at rest), and that jump
     # is their one-step scale: a lag of the slow refinement after it is small against it, so
-    # they sit in neither group (libcosim and fmpy must still agree on them, above).
+    # they sit in neither group (libcosim and fmpy must still agree on them, above). Neither do
+    # the instruments' readings: their one-step change is their noise (50 um on a tracker),
+    # against which a lag of the signal under it is small.
     cols = [c for c in pt.common_columns(jacobi, gauss_seidel)
-            if not c.split(".")[1].startswith(("anchor_d", "tau_pre"))]
+            if not c.split(".")[1].startswith(("anchor_d", "tau_pre")) and not c.endswith("_meas")]
     fr = lag_fractions(jacobi, gauss_seidel, cols)
-    open_loop = {c for c in cols if c.split(".")[1].startswith(("x_ref", "y_ref", "tau_hinf", "deflection",
-                                                                   "F_wind", "wind_speed", "slack", "stroke"))}
+    open_loop = {c for c in cols if c.split(".")[1].startswith(
+        ("x_ref", "y_ref", "tau_hinf", "deflection", "F_wind", "wind_speed", "slack", "stroke", "time_",
+         "frame_time", "tracker_")) or c.endswith("_limited")}
     print("gauss-seidel vs jacobi, smallest closed-loop |diff| / one-step change:",
           sorted((fr[c], c) for c in cols if c not in open_loop)[:3])
     assert all(fr[c] == 0.0 for c in open_loop), {c: fr[c] for c in open_loop if fr[c]}
-    assert all(fr[c] > 1000 * TOL for c in cols if c not in open_loop), \
-        {c: fr[c] for c in cols if c not in open_loop and fr[c] <= 1000 * TOL}
+    assert all(fr[c] > 200 * TOL for c in cols if c not in open_loop), \
+        {c: fr[c] for c in cols if c not in open_loop and fr[c] <= 200 * TOL}
 
 
 def test_a_missed_parameter_is_far_outside_the_tolerance(jacobi, work):
     # libcosim on the SSD without the Coarse binding (wind_mode stays "off"): the check fails
     # on the wind and on everything the wind moves, even where the controllers compensate it
-    # well. Measured, in one-step changes: F_wind 48, tau_ff 1.7, x_A 1.8, and the nozzle x_B,
-    # which the fine stage holds on the track, 0.051 (510 TOL). (Without the Coarse binding the
-    # anchors are also aligned, so the identification finds other anchors as well.)
+    # well. Measured, in one-step changes: F_wind 48, tau_ff 1.05, x_A 0.68, and the nozzle
+    # x_B, which the fine stage holds on the track, 0.15 (1500 TOL). (Without the Coarse binding
+    # the anchors are also aligned, so the identification finds other anchors as well.)
     calm = dict(pt.PARAMS)
     del calm["Coarse"]
     res, _ = pt.run_libcosim(pt.write_system(work / "no-wind", calm), STOP)
@@ -244,7 +268,7 @@ def recorded_inputs(run, component, ssd, gauss_seidel_order):
     can differ in the last bit).
 
     Which row feeds step k (from t_k to t_k+1): in Jacobi every slave steps from the inputs set
-    at t_k, i.e. the source's row k. In Gauss-Seidel (order Coarse, Fine, Controller) an input
+    at t_k, i.e. the source's row k. In Gauss-Seidel (order Coarse, Fine, Sensors, Controller) an input
     whose source steps earlier gets the source's row k+1. Initialization always sees row 0, so a
     Gauss-Seidel table needs a time event at t = 0 (two rows at t = 0: fmpy applies the first
     during initialization and the second, after_event=True, before the first step); the leading
@@ -291,31 +315,29 @@ def test_each_fmu_alone_in_fmpy_with_recorded_inputs(component, algorithm, ssd, 
     # fmpy's times n * 0.005 and the orchestrator's n / 200 differ by at most a few ulps.
     assert np.max(np.abs(res["time"] - run["time"])) < 1e-13
     cols = [f"{component}.{o}" for o in outputs]
-    # Every output, the Controller's feedthrough outputs (tau, f, e_A, e_B) included: fmpy
-    # records them after the step, computed with the inputs applied at the step's start, which
-    # is what the orchestrator recorded too (the input table says which inputs those were).
-    # Residual: fmpy's step sizes (n+1) h - n h, as for libcosim (measured up to 6.2e-6, again
-    # Coarse's crane_tension, z_A, vz_A; below 1.3e-9 for Fine and 3.4e-10 for the Controller).
+    # Every output, the Sensors' feedthrough readings included: fmpy records them after the
+    # step, computed with the inputs applied at the step's start, which is what the
+    # orchestrator recorded too (the input table says which inputs those were).
+    # Residual: fmpy's step sizes (n+1) h - n h, as for libcosim (measured up to 7.0e-6, again
+    # Coarse's crane_tension, z_A, vz_A; below 4e-10 for Fine, 1.5e-12 for the Sensors and
+    # 6e-12 for the Controller).
     assert_agree(run, res, cols, f"fmpy alone vs orchestrator {algorithm}, {component}")
 
 
-def test_inputs_one_step_late_show_the_controllers_feedthrough_lag(ssd, gauss_seidel):
-    # In Gauss-Seidel the Controller steps after the plants and reads their outputs at the end
-    # of the step, t_k+1; a table giving it the row at t_k (the natural reading of "the input at
-    # time t") feeds it one step late. Its outputs that depend on the plant (tau, f, errors)
-    # then lag by about one step's change, far outside the tolerance; its open-loop outputs
-    # (the reference) do not depend on the inputs and still agree. The pre-tension depends on
-    # them only through the identified anchors, which a one-step shift of their inputs moves
-    # little (measured 5e-4 of a step's change): it is in neither group.
+def test_the_controller_fed_its_inputs_one_step_late_gives_the_same_outputs_bit_for_bit(ssd, gauss_seidel):
+    # In Gauss-Seidel the Controller steps after the instruments and is handed their frame of
+    # the end of the step, t_k+1; a Jacobi master hands it the frame of t_k, the start. A
+    # sampled controller reads at do_step(t_k) the frame shown at t_k whichever came, so the
+    # Controller alone in fmpy, given the Gauss-Seidel run's frames either way, computes the
+    # same outputs to the last bit (fmpy's own step sizes in both).
+    on_time, outputs = simulate_alone("Controller",
+                                      recorded_inputs(gauss_seidel, "Controller", ssd, gauss_seidel_order=True))
     late, _ = simulate_alone("Controller", recorded_inputs(gauss_seidel, "Controller", ssd, gauss_seidel_order=False))
-    fr = lag_fractions(gauss_seidel, late, [c for c in late if c.startswith("Controller.")])
-    print("controller fed one step late, |diff| / one-step change:",
-          {c: f"{fr[c]:.2f}" for c in ("Controller.tau_1", "Controller.f_1", "Controller.e_B")})
-    for c in ("Controller.tau_1", "Controller.tau_pi_1", "Controller.f_1", "Controller.f_6", "Controller.e_A",
-              "Controller.e_B"):
-        assert fr[c] > 1000 * TOL, (c, fr[c])
-    for c in ("Controller.x_ref", "Controller.y_ref"):
-        assert fr[c] < TOL, (c, fr[c])
+    for o in outputs:
+        c = f"Controller.{o}"
+        assert np.array_equal(on_time[c], late[c]), c
+    # Not the same run twice: the two input tables differ by a step on every frame.
+    assert np.ptp(gauss_seidel["Sensors.x_B_meas"]) > 0.1
 
 
 # ------------------------------------------------------------ 5. FMI cross-check folders
@@ -338,7 +360,7 @@ def test_cross_check_folders_are_accepted_by_fmpys_vendor_repo_validator(ssd, ja
                        capture_output=True, text=True, timeout=120)
     print(p.stdout)
     assert p.returncode == 0, p.stdout + p.stderr
-    assert "0 problems found" in p.stdout and "Validated 3 FMUs and 3 results" in p.stdout
+    assert "0 problems found" in p.stdout and "Validated 4 FMUs and 4 results" in p.stdout
     for model in pt.FMU_OF.values():
         result = repo / "results/2.0/cs/linux64/FMPy" / fmpy.__version__ / "fmi-export/0.1.0" / model
         assert (result / "passed").exists() and (result / f"{model}_out.csv").exists()
@@ -358,3 +380,29 @@ def test_cross_check_folders_are_accepted_by_fmpys_vendor_repo_validator(ssd, ja
     p = subprocess.run([sys.executable, "-m", "fmpy.cross_check.validate_vendor_repo", str(broken)],
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 2 and "2 problems found" in p.stdout and "tau_0" in p.stdout, p.stdout
+
+
+# ------------------------------------------------------ 6. the nozzle within 1 mm under any master
+
+
+def test_the_nozzle_stays_within_1_mm_under_gauss_seidel_jacobi_and_libcosim(work):
+    # The default scenario (what `orchestrator run` runs: the spiral at 0.3 m/s in turbulent
+    # wind, every controller term on, H-infinity included, realistic instruments and drives),
+    # written into the SSD for every tool. The Controller samples the instruments' frame of
+    # each step's start, so a master's order changes only the plants' own coupling (the fine
+    # plant's base pose, exchanged at t + h or at t) and what a 1 ms instrument can be handed.
+    system = pt.write_system(work / "default", pt.scenario_params("spiral-wind"))
+    runs = {alg: pt.run_orchestrator(system, work / f"default-{alg}", STOP, algorithm=alg)[0]
+            for alg in ("gauss-seidel", "jacobi")}
+    runs["libcosim"] = pt.run_libcosim(system, STOP)[0]
+    worst = {k: float(pt.nozzle_error(r).max()) for k, r in runs.items()}
+    print("default scenario, nozzle error max:", {k: f"{w * 1e3:.3f} mm" for k, w in worst.items()})
+    assert all(w <= 1e-3 for w in worst.values()), worst
+    # libcosim is a Jacobi master: the same run but for its step sizes' rounding (which an
+    # encoder count may now and then turn into a reading 0.77 mrad apart).
+    assert abs(worst["libcosim"] - worst["jacobi"]) < 0.05e-3, worst
+    # Gauss-Seidel and Jacobi: the nozzle's trajectories apart by less than a third of the
+    # 1.5 mm the base moves in the one step by which the coupling's exchange differs.
+    gs, jacobi = runs["gauss-seidel"], runs["jacobi"]
+    apart = np.max(np.hypot(gs["Fine.x_B"] - jacobi["Fine.x_B"], gs["Fine.y_B"] - jacobi["Fine.y_B"]))
+    assert apart < 0.5e-3, apart

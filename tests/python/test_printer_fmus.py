@@ -1,4 +1,4 @@
-"""The three printer FMUs seen from outside: fmpy validates and simulates each one alone, and
+"""The four printer FMUs seen from outside: fmpy validates and simulates each one alone, and
 the orchestrator runs them together from the shipped SSP file.
 """
 
@@ -9,13 +9,13 @@ import subprocess
 
 import numpy as np
 import pytest
-from fmpy import simulate_fmu
+from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
 from conftest import FMU_DIR, ROOT, fmu_path
 from test_fixture import FMI2_FUNCTIONS
 
-PRINTER = ["CoarseStage", "FineStage", "Controller"]
+PRINTER = ["CoarseStage", "FineStage", "Sensors", "Controller"]
 
 
 @pytest.mark.parametrize("name", PRINTER)
@@ -44,6 +44,17 @@ def test_fine_stage_rests_under_its_default_leg_forces():
     assert np.ptp(res["z_B"]) < 1e-9 and not res["stroke_exceeded"].any()
 
 
+def test_ideal_sensors_pass_their_inputs_through():
+    # With ideal instruments each reading is its input, at once: alone, the start values.
+    res = simulate_fmu(fmu_path("Sensors"), stop_time=1.0, output_interval=0.005,
+                       start_values={"ideal": True})
+    md = read_model_description(fmu_path("Sensors"))
+    start = {v.name: float(v.start) for v in md.modelVariables if v.causality == "input"}
+    for name in ("x_A", "z_A", "z_B", "phi_m_2", "tension_4"):
+        assert np.all(res[f"{name}_meas"] == start[name]), name
+    assert np.array_equal(res["frame_time"], res["time"])
+
+
 def test_controller_simulates_with_constant_inputs():
     res = simulate_fmu(fmu_path("Controller"), stop_time=2.0, output_interval=0.005,
                        start_values={"trajectory": "circle", "speed": 0.1})
@@ -67,7 +78,31 @@ def test_orchestrator_runs_the_printer_system_from_the_shipped_ssp(tmp_path):
     subprocess.run(cmd, check=True, capture_output=True)
     rows = list(csv.DictReader(open(out / "results.csv")))
     assert len(rows) == 4001
-    e_a = np.array([float(r["Controller.e_A"]) for r in rows])
-    # Spiral at 0.3 m/s with wind: PI + feed-forward hold the unit within millimetres.
+    col = {c: np.array([float(r[c]) for r in rows]) for c in ("Coarse.x_A", "Coarse.y_A", "Controller.x_ref",
+                                                              "Controller.y_ref")}
+    e_a = np.hypot(col["Coarse.x_A"] - col["Controller.x_ref"], col["Coarse.y_A"] - col["Controller.y_ref"])
+    # Spiral at 0.3 m/s with wind, through the instruments: PI + feed-forward hold the unit
+    # within millimetres.
     assert e_a.max() < 5e-3, e_a.max()
     assert (out / "summary.md").read_text().count("nozzle error") >= 1
+
+
+SCENARIOS = sorted((ROOT / "systems" / "scenarios").glob("*.ssv"))
+
+
+@pytest.mark.parametrize("path", SCENARIOS, ids=lambda p: p.stem)
+def test_every_scenario_is_an_ssp_parameter_set_of_the_printers_variables(path):
+    # Read with a strict XML parser (another SSP tool's), each value names a variable of the
+    # component's FMU, with its type.
+    import xml.etree.ElementTree as ET
+
+    ssv = "{http://ssp-standard.org/SSP1/SystemStructureParameterValues}"
+    root = ET.parse(path).getroot()
+    assert root.tag == f"{ssv}ParameterSet" and root.get("name") == path.stem
+    fmus = {"Coarse": "CoarseStage", "Fine": "FineStage", "Sensors": "Sensors", "Controller": "Controller"}
+    types = {c: {v.name: v.type for v in read_model_description(fmu_path(m)).modelVariables}
+             for c, m in fmus.items()}
+    for p in root.iter(f"{ssv}Parameter"):
+        comp, var = p.get("name").split(".", 1)
+        (value,) = list(p)
+        assert types[comp].get(var) == value.tag.removeprefix(ssv), p.get("name")
