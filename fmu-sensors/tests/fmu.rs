@@ -74,6 +74,38 @@ fn a_step_on_the_nozzle_appears_exactly_one_tracker_latency_later() {
 }
 
 #[test]
+fn a_latency_of_any_length_shows_the_plant_at_the_sample_s_instant() {
+    // Not a whole number of steps: each reading is the ramp at its sample's instant, which is
+    // at least the latency and less than the latency plus one sample period (1 ms) old.
+    for latency in [0.0, 0.0013, 0.0073, 0.0371] {
+        let mut f = sensors(
+            &[("tracker_latency", latency), ("tracker_noise", 0.0)],
+            false,
+        );
+        for k in 0..80 {
+            let t = k as f64 * H;
+            // As a Gauss-Seidel master hands it over: the plant at the step's end.
+            let end = t + H;
+            assert_eq!(
+                f.set_reals(&[("x_A", 0.3 * end), ("time_A", end)]),
+                Status::Ok
+            );
+            assert_eq!(f.steps(1, H), Status::Ok);
+            let (reading, stamp) = (f.get("x_A_meas"), f.get("tracker_A_stamp"));
+            if end < latency + 0.001 {
+                continue;
+            }
+            assert!((reading - 0.3 * stamp).abs() < 1e-12, "{latency}: at {end}");
+            let age = end - stamp;
+            assert!(
+                age >= latency - 1e-9 && age < latency + 0.001,
+                "{latency}: age {age}"
+            );
+        }
+    }
+}
+
+#[test]
 fn encoder_readings_are_whole_counts() {
     let counts = 4096.0;
     let mut f = Fmu::<Sensors>::new(None);
