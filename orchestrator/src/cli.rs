@@ -83,7 +83,7 @@ pub struct RunArgs {
 /// `campaign`'s flags.
 #[derive(Debug, clap::Args)]
 pub struct CampaignArgs {
-    /// The campaign: quick or thesis.
+    /// The campaign: quick, thesis, sensors or pretension.
     pub name: String,
     /// Output directory for report.md and figures/.
     #[arg(long, value_name = "DIR", default_value = "report")]

@@ -1,14 +1,20 @@
 //! The campaigns: `quick` (the qualitative findings of the thesis experiments in a few seconds
-//! of simulation per run, for the test command) and `thesis` (every experiment of SPEC section
-//! 6), each with the figures it draws ([`super::gallery`]). A run that drives a whole track
-//! stops when the Controller says the track ends ([`Facts::track_duration`]), plus a settling
-//! time.
+//! of simulation per run, for the test command), `thesis` (every experiment of SPEC section
+//! 6), `sensors` (the instrument and drive budget, [`super::budget`]) and `pretension` (thesis
+//! recommendation 1, [`super::pretension`]), each with the figures it draws
+//! ([`super::gallery`]) and its findings. A run that drives a whole track stops when the
+//! Controller says the track ends ([`Facts::track_duration`]), plus a settling time.
+//!
+//! The quick and thesis campaigns reproduce the thesis's experiments, so they run on its
+//! assumption of ideal measurement (5-1-1) and ideal drives ([`ideal`]); only the thesis
+//! campaign's group [`DUAL_STAGE_REALISTIC`] runs the same dual-stage runs with the realistic
+//! instruments and drives, the system's defaults.
 
 use super::facts::Facts;
 use super::gallery::{self, Gallery};
-use super::setups::{misalignments, BEFORE, NOMINAL_GEOMETRY, QUICK_MISALIGNMENT};
+use super::setups::{ideal, misalignments, BEFORE, NOMINAL_GEOMETRY, QUICK_MISALIGNMENT};
 use super::variant::{Variant, DUAL, NOMINAL_FF_PI, OPEN_LOOP, QUICK_STAGES, THESIS_STAGES};
-use super::{CampaignError, Figure};
+use super::{budget, pretension, said, CampaignError, Figure, RunResult};
 
 /// (component, variable, value), applied after the system description's values.
 pub type Setting = (String, String, String);
@@ -39,6 +45,8 @@ pub struct RunSpec {
 type Build = fn(&mut dyn Facts) -> Result<Vec<RunSpec>, CampaignError>;
 /// The figures of a campaign, drawn from its runs.
 type Draw = fn(&[RunSpec], &mut dyn Facts) -> Result<Vec<Figure>, CampaignError>;
+/// The report's section of a campaign's findings, from its results.
+pub type Findings = fn(&[RunResult]) -> String;
 
 /// A named campaign.
 #[derive(Debug, Clone, Copy)]
@@ -50,6 +58,7 @@ pub struct Campaign {
     build: Build,
     figures: Draw,
     not_drawn: &'static [(&'static str, &'static str)],
+    findings: Findings,
 }
 
 impl Campaign {
@@ -68,6 +77,7 @@ impl Campaign {
         let gallery = Gallery {
             figures,
             not_drawn: self.not_drawn,
+            findings: self.findings,
         };
         Ok((runs, gallery))
     }
@@ -87,6 +97,7 @@ pub const CAMPAIGNS: &[Campaign] = &[
         build: quick,
         figures: gallery::quick,
         not_drawn: &[],
+        findings: said::thesis_says,
     },
     Campaign {
         name: "thesis",
@@ -94,6 +105,25 @@ pub const CAMPAIGNS: &[Campaign] = &[
         build: thesis,
         figures: gallery::thesis,
         not_drawn: gallery::THESIS_NOT_DRAWN,
+        findings: said::thesis_says,
+    },
+    Campaign {
+        name: "sensors",
+        description: "instrument and drive budget: one factor at a time on the full story at \
+                      0.5 m/s with wind, misalignment and deflection",
+        build: budget::runs,
+        figures: gallery::sensors,
+        not_drawn: &[],
+        findings: budget::findings,
+    },
+    Campaign {
+        name: "pretension",
+        description: "least pre-tension torque on the four tracks at 0.5 m/s: peak tensions \
+                      and torques against accuracy",
+        build: pretension::runs,
+        figures: gallery::pretension,
+        not_drawn: &[],
+        findings: pretension::findings,
     },
 ];
 
@@ -117,7 +147,7 @@ pub(super) fn set(c: &str, v: &str, value: impl ToString) -> Setting {
 }
 
 /// The settings of a track, speed, controller variant and wind.
-fn base(track: &str, speed: f64, v: Variant, wind: bool) -> Vec<Setting> {
+pub(super) fn base(track: &str, speed: f64, v: Variant, wind: bool) -> Vec<Setting> {
     let flags = ["enable_hinf", "enable_ff", "enable_pi", "enable_fine"];
     let mut s = vec![
         set("Controller", "trajectory", track),
@@ -134,7 +164,12 @@ fn base(track: &str, speed: f64, v: Variant, wind: bool) -> Vec<Setting> {
     s
 }
 
-fn spec(group: &'static str, name: String, settings: Vec<Setting>, stop: f64) -> RunSpec {
+pub(super) fn spec(
+    group: &'static str,
+    name: String,
+    settings: Vec<Setting>,
+    stop: f64,
+) -> RunSpec {
     RunSpec {
         group,
         name,
@@ -147,7 +182,7 @@ fn spec(group: &'static str, name: String, settings: Vec<Setting>, stop: f64) ->
 }
 
 /// The whole track at `speed`, plus the settling time.
-fn full_track(
+pub(super) fn full_track(
     facts: &mut dyn Facts,
     track: &'static str,
     speed: f64,
@@ -205,6 +240,15 @@ fn quick(_facts: &mut dyn Facts) -> Result<Vec<RunSpec>, CampaignError> {
         ));
     }
     runs.extend(wind_rejection(STOP));
+    with_ideal(runs)
+}
+
+/// `runs` on the thesis's ideal instruments and drives.
+fn with_ideal(mut runs: Vec<RunSpec>) -> Result<Vec<RunSpec>, CampaignError> {
+    let ideal = ideal()?;
+    for r in &mut runs {
+        r.settings.extend(ideal.iter().cloned());
+    }
     Ok(runs)
 }
 
@@ -218,6 +262,9 @@ pub const DUAL_STAGE: &str = "dual stage (wind, misalignment, deflection)";
 /// The same runs with the controller before the improvements.
 pub const DUAL_STAGE_BEFORE: &str =
     "dual stage, the controller before the improvements (wind, misalignment, deflection)";
+/// The dual-stage runs with the realistic instruments and drives (the system's defaults).
+pub const DUAL_STAGE_REALISTIC: &str =
+    "dual stage with the realistic instruments and drives (wind, misalignment, deflection)";
 
 fn thesis(facts: &mut dyn Facts) -> Result<Vec<RunSpec>, CampaignError> {
     let mut runs = Vec::new();
@@ -265,12 +312,17 @@ fn thesis(facts: &mut dyn Facts) -> Result<Vec<RunSpec>, CampaignError> {
         stop,
     ));
     // Every disturbance at once: each run gets one of the seeded set-ups (1 to 9), with the
-    // improved controller (the defaults) and with the controller before the improvements.
-    for (group, prefix, before) in [
-        (DUAL_STAGE, "dual-stage", false),
-        (DUAL_STAGE_BEFORE, "before dual-stage", true),
+    // improved controller (the defaults) and with the controller before the improvements, on
+    // the thesis's ideal instruments and drives; then the improved controller again with the
+    // realistic ones.
+    let mut runs = with_ideal(runs)?;
+    for (group, prefix, before, realistic) in [
+        (DUAL_STAGE, "dual-stage", false, false),
+        (DUAL_STAGE_BEFORE, "before dual-stage", true, false),
+        (DUAL_STAGE_REALISTIC, "realistic dual-stage", false, true),
     ] {
         let mut setup = setups.iter();
+        let mut group_runs = Vec::new();
         for track in &TRACKS[1..] {
             for speed in SPEEDS {
                 let name = format!("{prefix} {track} {speed}");
@@ -282,9 +334,14 @@ fn thesis(facts: &mut dyn Facts) -> Result<Vec<RunSpec>, CampaignError> {
                     s.extend(undo.map(|(v, x)| set("Controller", v, x)));
                 }
                 let stop = full_track(facts, track, speed)?;
-                runs.push(spec(group, name, s, stop));
+                group_runs.push(spec(group, name, s, stop));
             }
         }
+        runs.extend(if realistic {
+            group_runs
+        } else {
+            with_ideal(group_runs)?
+        });
     }
     Ok(runs)
 }

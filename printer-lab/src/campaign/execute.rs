@@ -19,6 +19,12 @@ use super::trace::{tracer, Trace};
 use super::{CampaignError, RunSpec};
 use crate::observe::{Summary, SummaryReport};
 
+/// The end of the start-up (s): a run's nozzle error is also judged from then on
+/// ([`Metrics::nozzle_settled`]), since a set-up whose anchors are misaligned starts with the
+/// controller's pre-tension off the plant's balance, which a printer can wait out before it
+/// prints.
+pub const START: f64 = 1.0;
+
 /// A run's metrics: the numbers of the report's tables.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Metrics {
@@ -28,6 +34,22 @@ pub struct Metrics {
     pub peak_torque: f64,
     /// Largest distance of the coarse position from its calm twin's (m), for wind runs.
     pub wind_deflection: Option<f64>,
+    /// Whether a drive limit was reached at some point: the Coarse stage's `motor_limited`
+    /// (drum torque, slew rate or speed) and the Fine stage's `leg_limited` (leg force);
+    /// `None` for a system without that output.
+    pub limited: Limited,
+    /// Largest nozzle error (m), the plate's (x_B, y_B) from the reference, from [`START`]
+    /// on; `None` for a system without those outputs.
+    pub nozzle_settled: Option<f64>,
+}
+
+/// Which drives reached a limit during a run (`None`: the system has no such output).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Limited {
+    /// A drum motor (`motor_limited`).
+    pub motor: Option<bool>,
+    /// A leg (`leg_limited`).
+    pub leg: Option<bool>,
 }
 
 /// The coarse position (x_A, y_A) at every communication point (m).
@@ -72,6 +94,12 @@ struct Extra {
     keep_path: bool,
     peak_torque: f64,
     path: Vec<[f64; 2]>,
+    /// The Boolean outputs `motor_limited`, `leg_limited` (component, index), where present.
+    flags: [Option<(usize, usize)>; 2],
+    limited: Limited,
+    /// x_B, y_B, x_ref, y_ref (component, index), if all are present.
+    nozzle: Option<[(usize, usize); 4]>,
+    nozzle_settled: Option<f64>,
 }
 
 fn index(
@@ -88,6 +116,22 @@ fn index(
         .map(|i| (s, i))
 }
 
+/// The Boolean output `var` of any component.
+fn flag(outputs: &[Ports], var: &str) -> Option<(usize, usize)> {
+    outputs.iter().enumerate().find_map(|(s, p)| {
+        let i = p.bool_names.iter().position(|n| n == var)?;
+        Some((s, i))
+    })
+}
+
+/// The Real output `var` of any component.
+fn real(outputs: &[Ports], var: &str) -> Option<(usize, usize)> {
+    outputs.iter().enumerate().find_map(|(s, p)| {
+        let i = p.real_names.iter().position(|n| n == var)?;
+        Some((s, i))
+    })
+}
+
 impl Observer for Extra {
     fn start(&mut self, names: &[String], outputs: &[Ports]) -> std::io::Result<()> {
         self.torques = (1..=4)
@@ -96,13 +140,35 @@ impl Observer for Extra {
         self.position = index(names, outputs, "Coarse", "x_A")
             .zip(index(names, outputs, "Coarse", "y_A"))
             .map(|(x, y)| [x, y]);
+        self.flags = [flag(outputs, "motor_limited"), flag(outputs, "leg_limited")];
+        self.limited = Limited {
+            motor: self.flags[0].map(|_| false),
+            leg: self.flags[1].map(|_| false),
+        };
+        let [x, y, xr, yr] = ["x_B", "y_B", "x_ref", "y_ref"].map(|v| real(outputs, v));
+        self.nozzle = x
+            .zip(y)
+            .zip(xr)
+            .zip(yr)
+            .map(|(((x, y), xr), yr)| [x, y, xr, yr]);
+        self.nozzle_settled = self.nozzle.map(|_| 0.0);
         Ok(())
     }
 
-    fn record(&mut self, _time: f64, outputs: &[Ports]) -> std::io::Result<()> {
+    fn record(&mut self, time: f64, outputs: &[Ports]) -> std::io::Result<()> {
+        if let (Some([x, y, xr, yr]), Some(max), true) =
+            (self.nozzle, self.nozzle_settled.as_mut(), time >= START)
+        {
+            let at = |(s, i): (usize, usize)| outputs[s].real[i];
+            *max = max.max((at(x) - at(xr)).hypot(at(y) - at(yr)));
+        }
         for &(s, i) in &self.torques {
             self.peak_torque = self.peak_torque.max(outputs[s].real[i].abs());
         }
+        let hit = |f: Option<(usize, usize)>| f.map(|(s, i)| outputs[s].bool[i] != 0);
+        let [motor, leg] = self.flags.map(hit);
+        self.limited.motor = self.limited.motor.zip(motor).map(|(a, b)| a || b);
+        self.limited.leg = self.limited.leg.zip(leg).map(|(a, b)| a || b);
         if let (true, Some([(sx, ix), (sy, iy)])) = (self.keep_path, self.position) {
             self.path.push([outputs[sx].real[ix], outputs[sy].real[iy]]);
         }
@@ -147,6 +213,8 @@ fn run_one(ssp: &Path, spec: &RunSpec, cancel: &AtomicBool) -> Result<Done, RunF
         summary: summary.report(),
         peak_torque: extra.peak_torque,
         wind_deflection: None,
+        limited: extra.limited,
+        nozzle_settled: extra.nozzle_settled,
     };
     Ok(Done {
         metrics,

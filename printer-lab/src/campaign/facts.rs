@@ -1,6 +1,7 @@
 //! What a campaign's plan needs to know of the printer system before any run: how long each
-//! track takes at each speed (the Controller's calculated parameter `track_duration`) and
-//! where the nominal anchors are (the Coarse stage's parameters `anchor_x_i`, `anchor_y_i`).
+//! track takes at each speed (the Controller's calculated parameter `track_duration`), where
+//! the nominal anchors are (the Coarse stage's parameters `anchor_x_i`, `anchor_y_i`), and the
+//! system's own value of a parameter a sweep starts from (an instrument's default).
 //! The system says it itself: [`Probe`] initializes it through the engine and reads them, so
 //! no crate outside the FMUs repeats their geometry.
 
@@ -17,6 +18,9 @@ pub trait Facts {
     fn track_duration(&mut self, track: &'static str, speed: f64) -> Result<f64, CampaignError>;
     /// The nominal anchor (drum) positions (x, y) (m), numbered as the Coarse stage does.
     fn nominal_anchors(&mut self) -> Result<[[f64; 2]; 4], CampaignError>;
+    /// The value of the Real or Integer parameter `component.variable` in the system as it
+    /// is described (its default).
+    fn parameter(&mut self, component: &str, variable: &str) -> Result<f64, CampaignError>;
 }
 
 /// [`Facts`] read from the printer system of an SSP file, which it loads once, when first
@@ -26,6 +30,7 @@ pub struct Probe {
     system: Option<System>,
     durations: Vec<(&'static str, f64, f64)>,
     anchors: Option<[[f64; 2]; 4]>,
+    parameters: Vec<(String, f64)>,
 }
 
 /// Where a probe's settings come from, in errors.
@@ -39,6 +44,7 @@ impl Probe {
             system: None,
             durations: Vec::new(),
             anchors: None,
+            parameters: Vec::new(),
         }
     }
 
@@ -68,14 +74,14 @@ impl Probe {
         let mut anchors = [[0.0; 2]; 4];
         for (i, anchor) in anchors.iter_mut().enumerate() {
             for (axis, value) in ["x", "y"].into_iter().zip(anchor.iter_mut()) {
-                *value = self.real(sim, "Coarse", &format!("anchor_{axis}_{}", i + 1))?;
+                *value = self.number(sim, "Coarse", &format!("anchor_{axis}_{}", i + 1))?;
             }
         }
         Ok(anchors)
     }
 
-    /// A Real of the initialized system.
-    fn real(
+    /// A Real or Integer of the initialized system, as a number.
+    fn number(
         &self,
         sim: &mut Simulation,
         component: &str,
@@ -93,9 +99,10 @@ impl Probe {
         })?;
         match value {
             Value::Real(v) => Ok(v),
+            Value::Integer(v) => Ok(f64::from(v)),
             other => Err(unreadable(ConfigError::TypeMismatch {
                 left: format!("{component}.{variable} is {other:?}"),
-                right: "a Real".into(),
+                right: "a Real or an Integer".into(),
                 context: format!("reading {component}.{variable}"),
             })),
         }
@@ -122,7 +129,7 @@ impl Facts for Probe {
         }
         let settings = vec![setting("trajectory", track), setting("speed", speed)];
         let mut sim = self.initialized(settings)?;
-        let duration = self.real(&mut sim, "Controller", "track_duration")?;
+        let duration = self.number(&mut sim, "Controller", "track_duration")?;
         self.durations.push((track, speed, duration));
         Ok(duration)
     }
@@ -133,5 +140,16 @@ impl Facts for Probe {
         }
         let mut sim = self.initialized(Vec::new())?;
         self.anchors_of(&mut sim)
+    }
+
+    fn parameter(&mut self, component: &str, variable: &str) -> Result<f64, CampaignError> {
+        let key = format!("{component}.{variable}");
+        if let Some(&(_, v)) = self.parameters.iter().find(|(k, _)| *k == key) {
+            return Ok(v);
+        }
+        let mut sim = self.initialized(Vec::new())?;
+        let value = self.number(&mut sim, component, variable)?;
+        self.parameters.push((key, value));
+        Ok(value)
     }
 }

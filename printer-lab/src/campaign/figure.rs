@@ -1,12 +1,14 @@
 //! A campaign figure: a PNG drawn from the traces of named runs, mirroring a figure of the
-//! thesis. The description says which runs and outputs it needs, so the campaign traces only
-//! those ([`Figure::channels`]), and a figure whose runs failed is skipped, not the report.
+//! thesis, or from the metrics of a sweep's runs. The description says which runs and outputs
+//! it needs, so the campaign traces only those ([`Figure::channels`]), and a figure whose
+//! traced runs failed is skipped, not the report; a sweep leaves out the points of its failed
+//! runs (their rows in the report say why).
 
 use std::path::{Path, PathBuf};
 
 use cosim::observe::TIME;
 
-use super::RunResult;
+use super::{Metrics, RunResult};
 use crate::observe::chart::{self, Mark, Panel};
 
 /// One curve of a panel.
@@ -38,6 +40,31 @@ pub enum Curve {
         /// Factor on the distance.
         scale: f64,
     },
+    /// The distance of a run's point (`point`, e.g. the plate's x_B, y_B) from the reference
+    /// (x_ref, y_ref) over time, times `scale`: the true tracking error (the Controller's e_A
+    /// and e_B are what it estimates from its instruments).
+    Error {
+        /// Legend entry.
+        label: String,
+        /// The run.
+        run: String,
+        /// The point's outputs (x, y).
+        point: [&'static str; 2],
+        /// Factor on the distance.
+        scale: f64,
+    },
+    /// A metric of each run against a value of the swept factor, times `scale`, as a line with
+    /// a dot at each run; failed runs have no point.
+    Sweep {
+        /// Legend entry.
+        label: String,
+        /// What is drawn of each run.
+        metric: Metric,
+        /// (abscissa, run) pairs, in the order drawn.
+        points: Vec<(f64, String)>,
+        /// Factor on the metric.
+        scale: f64,
+    },
     /// Fixed points (x, y), drawn as dots.
     Points {
         /// Legend entry.
@@ -54,6 +81,34 @@ pub enum Curve {
     },
 }
 
+/// A number of a run's [`Metrics`] a sweep draws.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Metric {
+    /// Max nozzle error (m).
+    NozzleMax,
+    /// Max nozzle error after the start-up (m), [`Metrics::nozzle_settled`].
+    NozzleSettled,
+    /// Max coarse error (m).
+    CoarseMax,
+    /// Peak cable tension (N).
+    PeakTension,
+    /// Peak commanded drum torque (N m).
+    PeakTorque,
+}
+
+impl Metric {
+    /// The metric of a run, if it has it.
+    pub fn of(self, m: &Metrics) -> Option<f64> {
+        match self {
+            Metric::NozzleMax => m.summary.nozzle_error.map(|e| e.max),
+            Metric::NozzleSettled => m.nozzle_settled,
+            Metric::CoarseMax => m.summary.coarse_error.map(|e| e.max),
+            Metric::PeakTension => m.summary.peak_tension,
+            Metric::PeakTorque => Some(m.peak_torque),
+        }
+    }
+}
+
 /// One set of axes of a figure.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PanelSpec {
@@ -65,6 +120,8 @@ pub struct PanelSpec {
     pub curves: Vec<Curve>,
     /// Same scale on both axes (tracks, anchor positions).
     pub equal_axes: bool,
+    /// Logarithmic (x, y) axes (sweeps over decades).
+    pub log_axes: (bool, bool),
 }
 
 /// A PNG of the report.
@@ -102,15 +159,20 @@ pub enum Skipped {
 }
 
 impl Curve {
-    /// (run, output) pairs this curve reads.
+    /// (run, output) pairs this curve reads of the runs' traces.
     fn reads(&self) -> Vec<(&str, &'static str)> {
         match self {
             Curve::Trace { run, x, y, .. } => vec![(run, *x), (run, *y)],
+            Curve::Error { run, point, .. } => [point[0], point[1], "x_ref", "y_ref"]
+                .into_iter()
+                .map(|c| (run.as_str(), c))
+                .chain([(run.as_str(), TIME)])
+                .collect(),
             Curve::Apart { run, twin, .. } => [run, twin]
                 .into_iter()
                 .flat_map(|r| [(r.as_str(), "x_A"), (r.as_str(), "y_A")])
                 .collect(),
-            Curve::Points { .. } | Curve::Level { .. } => Vec::new(),
+            Curve::Sweep { .. } | Curve::Points { .. } | Curve::Level { .. } => Vec::new(),
         }
     }
 }
@@ -118,6 +180,7 @@ impl Curve {
 /// A drawn curve before it is borrowed into a chart mark.
 enum Drawn<'a> {
     Line(&'a str, Vec<f64>, Vec<f64>),
+    Dotted(&'a str, Vec<f64>, Vec<f64>),
     Points(&'a str, Vec<f64>, Vec<f64>),
     Level(&'a str, f64),
 }
@@ -141,7 +204,7 @@ impl Figure {
         channels
     }
 
-    /// The runs it draws.
+    /// The runs whose traces it draws.
     pub fn runs(&self) -> Vec<&str> {
         let mut runs: Vec<&str> = Vec::new();
         for (r, _) in self.reads() {
@@ -206,6 +269,35 @@ impl Figure {
                         let t = series(run, TIME)?[..d.len()].to_vec();
                         Drawn::Line(label, t, d)
                     }
+                    Curve::Error {
+                        label,
+                        run,
+                        point,
+                        scale,
+                    } => {
+                        let (x, y) = (series(run, point[0])?, series(run, point[1])?);
+                        let (xr, yr) = (series(run, "x_ref")?, series(run, "y_ref")?);
+                        let e = (0..x.len().min(xr.len()))
+                            .map(|k| scale * (x[k] - xr[k]).hypot(y[k] - yr[k]))
+                            .collect::<Vec<f64>>();
+                        Drawn::Line(label, series(run, TIME)?[..e.len()].to_vec(), e)
+                    }
+                    Curve::Sweep {
+                        label,
+                        metric,
+                        points,
+                        scale,
+                    } => {
+                        let value = |run: &str| {
+                            let r = results.iter().find(|r| r.spec.name == run)?;
+                            metric.of(r.outcome.as_ref().ok()?)
+                        };
+                        let (x, y) = points
+                            .iter()
+                            .filter_map(|(x, run)| Some((*x, scale * value(run)?)))
+                            .unzip();
+                        Drawn::Dotted(label, x, y)
+                    }
                     Curve::Points { label, xy } => Drawn::Points(
                         label,
                         xy.iter().map(|p| p[0]).collect(),
@@ -224,10 +316,12 @@ impl Figure {
                 title: &p.title,
                 axes: p.axes,
                 equal_axes: p.equal_axes,
+                log_axes: p.log_axes,
                 marks: curves
                     .iter()
                     .map(|c| match c {
                         Drawn::Line(label, x, y) => Mark::Line { label, x, y },
+                        Drawn::Dotted(label, x, y) => Mark::Dotted { label, x, y },
                         Drawn::Points(label, x, y) => Mark::Points { label, x, y },
                         Drawn::Level(label, y) => Mark::Level { label, y: *y },
                     })

@@ -3,16 +3,21 @@
 //! thesis's. No CSV is kept (a campaign has dozens of runs of minutes each): only the runs a
 //! figure draws keep a decimated trace of the outputs it draws.
 //!
-//! [`catalog`] defines the campaigns' runs (with [`variant`] and [`setups`]) and [`gallery`]
-//! their figures ([`figure`]), from what [`facts`] reads of the printer system; [`execute`]
-//! runs them, recording [`trace`]s; [`report`] writes `report.md` and the figures.
+//! [`catalog`] defines the campaigns' runs (with [`variant`] and [`setups`]; the sweeps'
+//! in [`budget`] and [`pretension`]) and [`gallery`] their figures ([`figure`]), from what
+//! [`facts`] reads of the printer system; [`execute`] runs them, recording [`trace`]s;
+//! [`report`] writes `report.md` with each campaign's findings ([`said`] for the thesis's
+//! experiments) and the figures.
 
+pub mod budget;
 pub mod catalog;
 pub mod execute;
 pub mod facts;
 pub mod figure;
 pub mod gallery;
+pub mod pretension;
 pub mod report;
+pub mod said;
 pub mod setups;
 pub mod trace;
 pub mod variant;
@@ -21,7 +26,7 @@ pub mod variant;
 mod tests;
 
 pub use catalog::{find, Campaign, RunSpec, CAMPAIGNS};
-pub use execute::{run_campaign, Metrics, RunFailure, RunResult};
+pub use execute::{run_campaign, Limited, Metrics, RunFailure, RunResult};
 pub use facts::{Facts, Probe};
 pub use figure::Figure;
 pub use gallery::Gallery;
@@ -64,6 +69,12 @@ pub enum CampaignError {
         /// Rayon's reason.
         cause: rayon::ThreadPoolBuildError,
     },
+    /// A scenario the plan builds on is not shipped.
+    #[error("no scenario {0}")]
+    NoScenario(String),
+    /// A shipped scenario the plan builds on does not parse.
+    #[error(transparent)]
+    Scenario(#[from] cosim::ssp::SspError),
     /// The report or its figures directory cannot be written.
     #[error("{path}: {cause}")]
     Output {

@@ -1,16 +1,17 @@
 //! The campaign report: one table per group of runs with the metrics the thesis judges by
-//! (max and RMS coarse and nozzle error, share within 1 mm and 5 mm, peak tension and torque),
-//! then "thesis says / we measure" for the rows of SPEC section 6, then the figures (PNGs in
-//! `figures/`, each with what it draws and the thesis figure it mirrors), then each run's
-//! settings (so the seeded misalignments can be read off).
+//! (max and RMS coarse and nozzle error, share within 1 mm and 5 mm, peak tension and torque,
+//! the drive limits reached), then the campaign's findings (for the thesis's experiments
+//! "thesis says / we measure", [`super::said`]), then the figures (PNGs in `figures/`, each
+//! with what it draws and the thesis figure it mirrors), then each run's settings (so the
+//! seeded misalignments can be read off).
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use super::catalog::{DUAL_STAGE, DUAL_STAGE_BEFORE, MISALIGNED_IDENTIFIED, MISALIGNED_NOMINAL};
+use super::execute::START;
 use super::figure::Skipped;
-use super::{CampaignError, Figure, Gallery, Metrics, RunResult};
+use super::{CampaignError, Figure, Gallery, Limited, RunResult};
 use crate::observe::ErrorStats;
 
 /// The report's file name in the output directory.
@@ -31,7 +32,7 @@ fn row(r: &RunResult) -> String {
         Ok(f) => f,
         Err(e) => {
             return format!(
-                "| {} | FAILED: {} |||||||||||\n",
+                "| {} | FAILED: {} |||||||||||||\n",
                 r.spec.name,
                 e.to_string().replace('|', "/")
             )
@@ -47,18 +48,21 @@ fn row(r: &RunResult) -> String {
         .any(|(c, v, x)| c == "Controller" && v == "enable_fine" && x == "false");
     let b = s.nozzle_error.as_ref().filter(|_| !fine_off);
     let a = s.coarse_error.as_ref();
+    let settled = f.nozzle_settled.filter(|_| !fine_off);
     format!(
-        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
+        "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
         r.spec.name,
         mm(a, |e| e.max),
         mm(a, |e| e.rms),
         mm(b, |e| e.max),
+        settled.map_or_else(|| "-".into(), |e| format!("{:.3}", e * 1e3)),
         mm(b, |e| e.rms),
         pct(b, |e| e.within_1mm),
         pct(b, |e| e.within_5mm),
         s.peak_tension
             .map_or_else(|| "-".into(), |t| format!("{t:.0}")),
         format_args!("{:.1}", f.peak_torque),
+        limits(&f.limited),
         f.wind_deflection
             .map_or_else(|| "-".into(), |d| format!("{:.4}", d * 1e3)),
         format_args!("{:.1}", s.simulated),
@@ -66,190 +70,21 @@ fn row(r: &RunResult) -> String {
     )
 }
 
-/// The max coarse error of the named run (m), if it succeeded.
-pub fn max_coarse(results: &[RunResult], name: &str) -> Option<f64> {
-    metric(results, name, |f| f.summary.coarse_error.map(|e| e.max))
-}
-
-fn metric(
-    results: &[RunResult],
-    name: &str,
-    pick: impl Fn(&Metrics) -> Option<f64>,
-) -> Option<f64> {
-    results
+/// The drive limits a run reached: "motor", "leg", both, "-" for none, "n/a" for a system
+/// without the outputs.
+pub(super) fn limits(l: &Limited) -> String {
+    let hit: Vec<&str> = [(l.motor, "motor"), (l.leg, "leg")]
         .iter()
-        .find(|r| r.spec.name == name)
-        .and_then(|r| r.outcome.as_ref().ok())
-        .and_then(pick)
-}
-
-/// Max coarse error of each stage against the one before it, at each speed of the spiral.
-fn stage_ratio(results: &[RunResult], from: &str, to: &str) -> String {
-    let mut parts = Vec::new();
-    for speed in ["0.1", "0.3", "0.5"] {
-        let name = |stage: &str| format!("{stage} spiral {speed}");
-        let (Some(a), Some(b)) = (
-            max_coarse(results, &name(from)),
-            max_coarse(results, &name(to)),
-        ) else {
-            continue;
-        };
-        parts.push(format!(
-            "{speed} m/s: {:.2} -> {:.2} mm ({:+.0} %)",
-            a * 1e3,
-            b * 1e3,
-            (b / a - 1.0) * 100.0
-        ));
-    }
-    if parts.is_empty() {
-        "not run in this campaign".into()
+        .filter(|(f, _)| *f == Some(true))
+        .map(|(_, n)| *n)
+        .collect();
+    if l.motor.is_none() && l.leg.is_none() {
+        "n/a".into()
+    } else if hit.is_empty() {
+        "-".into()
     } else {
-        parts.join("; ")
+        hit.join(", ")
     }
-}
-
-fn group_max(
-    results: &[RunResult],
-    group: &str,
-    pick: impl Fn(&Metrics) -> Option<f64>,
-) -> Option<f64> {
-    results
-        .iter()
-        .filter(|r| r.spec.group.starts_with(group))
-        .filter_map(|r| r.outcome.as_ref().ok().and_then(&pick))
-        .reduce(f64::max)
-}
-
-fn thesis_table(results: &[RunResult]) -> String {
-    let opt = |x: Option<f64>, f: &dyn Fn(f64) -> String| {
-        x.map_or_else(|| "not run in this campaign".into(), f)
-    };
-    let wind = |label: &str| metric(results, &format!("{label} wind"), |f| f.wind_deflection);
-    let per_speed = |stage: &str| {
-        let maxima: Vec<String> = ["0.1", "0.3", "0.5"]
-            .iter()
-            .filter_map(|v| {
-                max_coarse(results, &format!("{stage} spiral {v}"))
-                    .map(|e| format!("{v} m/s: max {:.2} mm", e * 1e3))
-            })
-            .collect();
-        if maxima.is_empty() {
-            "not run (or failed) in this campaign".into()
-        } else {
-            maxima.join("; ")
-        }
-    };
-    let both = |from: &str, to: &str| {
-        format!(
-            "robust design: {}. Nominal design: {}",
-            stage_ratio(results, &format!("robust {from}"), &format!("robust {to}")),
-            stage_ratio(
-                results,
-                &format!("nominal {from}"),
-                &format!("nominal {to}")
-            )
-        )
-    };
-    let dual = |group: &str, prefix: &str| -> Vec<String> {
-        results
-            .iter()
-            .filter(|r| r.spec.group == group)
-            .filter_map(|r| {
-                Some(format!(
-                    "{}: {:.2} mm",
-                    r.spec.name.trim_start_matches(prefix),
-                    r.outcome.as_ref().ok()?.summary.nozzle_error?.max * 1e3
-                ))
-            })
-            .collect()
-    };
-    let (improved, before) = (
-        dual(DUAL_STAGE, "dual-stage "),
-        dual(DUAL_STAGE_BEFORE, "before dual-stage "),
-    );
-    let misaligned = |group: &str| {
-        let worst = |pick: fn(&Metrics) -> Option<f64>| group_max(results, group, pick);
-        match (
-            worst(|f| f.summary.coarse_error.map(|e| e.max)),
-            worst(|f| f.summary.nozzle_error.map(|e| e.max)),
-        ) {
-            (Some(a), Some(b)) => format!("{:.2} / {:.3} mm", a * 1e3, b * 1e3),
-            _ => "not run in this campaign".into(),
-        }
-    };
-    let rows = [
-        (
-            "nominal H-inf only",
-            "errors grow after tight curves and with speed",
-            per_speed("nominal hinf"),
-        ),
-        (
-            "robust H-inf only",
-            "smoother, error about equal at all speeds",
-            per_speed("robust hinf"),
-        ),
-        (
-            "+ feed-forward",
-            "max error about halved",
-            both("hinf", "hinf+ff"),
-        ),
-        (
-            "+ PI",
-            "further -80 % at 0.1 m/s, -50 % at 0.3 and 0.5 m/s",
-            both("hinf+ff", "hinf+ff+pi"),
-        ),
-        (
-            "wind rejection",
-            "deflection from ~2 cm to order 1e-4 m",
-            match (wind("open-loop"), wind("closed-loop")) {
-                (Some(o), Some(c)) => format!(
-                    "open loop {:.2} mm, closed loop {:.4} mm ({:.0}x smaller)",
-                    o * 1e3,
-                    c * 1e3,
-                    o / c
-                ),
-                _ => "not run".into(),
-            },
-        ),
-        (
-            "misalignment",
-            "transient, then no serious degradation",
-            format!(
-                "worst of 10 set-ups, max coarse / nozzle error: nominal anchors (the thesis's \
-                 controller) {}; identified anchors {}",
-                misaligned(MISALIGNED_NOMINAL),
-                misaligned(MISALIGNED_IDENTIFIED)
-            ),
-        ),
-        (
-            "support deflection",
-            "start-up resonance, no major complication",
-            opt(
-                group_max(results, "support deflection", |f| {
-                    f.summary.nozzle_error.map(|e| e.max)
-                }),
-                &|e| format!("max nozzle error {:.3} mm", e * 1e3),
-            ),
-        ),
-        (
-            "fine stage",
-            "<= 1 mm only at 0.1 m/s; <= 5 mm at 0.3; 0.5 not acceptable except the circle",
-            if improved.is_empty() {
-                "not run in this campaign".into()
-            } else {
-                format!(
-                    "max nozzle error, improved controller: {}. Before the improvements: {}",
-                    improved.join("; "),
-                    before.join("; ")
-                )
-            },
-        ),
-    ];
-    let mut s = String::from("| experiment | thesis says | we measure |\n|---|---|---|\n");
-    for (what, says, measure) in rows {
-        let _ = writeln!(s, "| {what} | {says} | {measure} |");
-    }
-    s
 }
 
 /// A figure and what became of it: its file, or why it was not drawn.
@@ -264,6 +99,9 @@ fn figures_section(drawn: &[Drawn], not_drawn: &[(&str, &str)]) -> String {
     }
     for (f, outcome) in drawn {
         let _ = match outcome {
+            Ok(_) if f.thesis.is_empty() => {
+                writeln!(s, "![{}]({FIGURES}/{})\n\n{}\n", f.title, f.file, f.caption)
+            }
             Ok(_) => writeln!(
                 s,
                 "![{}]({FIGURES}/{})\n\n{} Mirrors thesis Fig. {}.\n",
@@ -279,19 +117,21 @@ fn figures_section(drawn: &[Drawn], not_drawn: &[(&str, &str)]) -> String {
 }
 
 /// The report as Markdown.
-pub fn to_markdown(
+fn to_markdown(
     campaign: &str,
     results: &[RunResult],
     figures: &[Drawn],
-    not_drawn: &[(&str, &str)],
+    gallery: &Gallery,
     wall: Duration,
 ) -> String {
     let failed = results.iter().filter(|r| r.outcome.is_err()).count();
     let mut s = format!(
         "# Campaign `{campaign}`\n\n{} runs, {failed} failed, {:.1} s wall time. Errors in mm; \
-         shares are of the nozzle error (shown only where the fine stage is on); tension in N, \
-         torque in N m; wind deflection is the largest distance of the coarse position from the \
-         same run without wind (mm).\n",
+         shares are of the nozzle error (shown only where the fine stage is on); \"after {START} \
+         s\" is the nozzle error's max from then on, past the start-up; tension in N, torque \
+         (commanded) in N m; limits: the drives that reached a limit (`motor_limited`, \
+         `leg_limited`); wind deflection is the largest distance of the coarse position from \
+         the same run without wind (mm).\n",
         results.len(),
         wall.as_secs_f64()
     );
@@ -304,18 +144,14 @@ pub fn to_markdown(
     for g in groups {
         let _ = write!(
             s,
-            "\n## {g}\n\n| run | coarse max | coarse RMS | nozzle max | nozzle RMS | within 1 mm % | within 5 mm % | peak tension | peak torque | wind deflection | simulated s | wall s |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+            "\n## {g}\n\n| run | coarse max | coarse RMS | nozzle max | nozzle max after {START} s | nozzle RMS | within 1 mm % | within 5 mm % | peak tension | peak torque | limits | wind deflection | simulated s | wall s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
         );
         for r in results.iter().filter(|r| r.spec.group == g) {
             s.push_str(&row(r));
         }
     }
-    let _ = write!(
-        s,
-        "\n## Thesis says / we measure (SPEC section 6)\n\n{}",
-        thesis_table(results)
-    );
-    s.push_str(&figures_section(figures, not_drawn));
+    s.push_str(&(gallery.findings)(results));
+    s.push_str(&figures_section(figures, gallery.not_drawn));
     s.push_str("\n## Settings per run\n\n");
     for r in results {
         let settings: Vec<String> = r
@@ -366,7 +202,7 @@ pub fn write_report(
         })
         .collect();
     let path = dir.join(REPORT);
-    let text = to_markdown(campaign, results, &drawn, gallery.not_drawn, wall);
+    let text = to_markdown(campaign, results, &drawn, gallery, wall);
     std::fs::write(&path, text).map_err(output(&path))?;
     Ok(path)
 }

@@ -1,8 +1,11 @@
 //! The plant and controller set-ups the campaigns perturb: the seeded misalignments of thesis
-//! 6-5-2, the quick campaign's fixed one, and the Controller's settings that restore the
-//! thesis's geometry and its controller before the improvements.
+//! 6-5-2, the quick campaign's fixed one, the Controller's settings that restore the thesis's
+//! geometry and its controller before the improvements, and the thesis's ideal instruments and
+//! drives.
 
 use super::catalog::{set, Setting};
+use super::CampaignError;
+use crate::scenario;
 
 /// The Controller's settings of the thesis's geometry: the nominal anchors, the feed-forward
 /// spanned at a level unit.
@@ -19,12 +22,36 @@ pub(super) const QUICK_MISALIGNMENT: [(&str, f64); 3] = [
     ("anchor_dx_3", 0.15),
 ];
 
-/// The Controller's settings that undo its fine-stage improvements over the thesis (with
-/// [`NOMINAL_GEOMETRY`], those of the coarse stage): the fine PI (7-2) integrates the error of
-/// `do_step`'s inputs, the fine feed-forward is m (a_ref, g). The derivative term stays:
-/// without it the gains (8-1) leave the plate slowly unstable (`fmu-fine/tests/pi_step.rs`).
-pub(super) const BEFORE: [(&str, &str); 2] =
-    [("fine_pi_sampled", "false"), ("fine_ff_dynamics", "false")];
+/// The Controller's settings that undo those of its fine-stage improvements over the thesis
+/// that can still be undone (with [`NOMINAL_GEOMETRY`], those of the coarse stage): the fine
+/// feed-forward is m (a_ref, g), without the leg damping's pull. The thesis's fine PI
+/// integrated the error of the inputs of whichever step the master gave it; a sampled
+/// controller integrates that of the frame it samples, so that order dependence has no setting
+/// any more. The derivative term stays: without it the gains (8-1) leave the plate slowly
+/// unstable (`fmu-fine/tests/pi_step.rs`).
+pub(super) const BEFORE: [(&str, &str); 2] = [("fine_ff_dynamics", "false"), ("f_p_ff_B", "0")];
+
+/// The scenario whose settings beyond the default run's are the thesis's assumption of ideal
+/// measurement (5-1-1) and ideal drives.
+const IDEAL: &str = "ideal";
+
+/// The thesis's ideal instruments and drives: every setting of the `ideal` scenario that the
+/// default scenario (the same run with the realistic instruments and drives) does not make,
+/// so the scenario file stays their one source.
+pub(super) fn ideal() -> Result<Vec<Setting>, CampaignError> {
+    let settings = |name: &str| {
+        scenario::find(name)
+            .ok_or(CampaignError::NoScenario(name.into()))?
+            .settings()
+            .map_err(CampaignError::from)
+    };
+    let default = settings(scenario::DEFAULT_SCENARIO)?;
+    Ok(settings(IDEAL)?
+        .into_iter()
+        .filter(|s| !default.iter().any(|d| d.target == s.target))
+        .map(|s| (s.target.component, s.target.variable, s.value))
+        .collect())
+}
 
 /// SplitMix64: a seeded, dependency-free generator, so the misalignment set-ups are the same
 /// on every machine (their values are also listed in the report).

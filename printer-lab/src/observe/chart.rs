@@ -10,8 +10,14 @@ use std::io;
 use std::path::Path;
 use std::sync::OnceLock;
 
+use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+
+use super::axes::{equalize, legend_corner, range, tick};
+use super::scale::{self, place, Placed};
+
+pub(super) use super::axes::decimals;
 
 static FONT: &[u8] = include_bytes!("../../../orchestrator/assets/DejaVuSansMono.ttf");
 
@@ -61,6 +67,15 @@ pub enum Mark<'a> {
         /// Ordinates, as many as `x`.
         y: &'a [f64],
     },
+    /// A polyline through the points (x, y) with a dot at each (a sweep's runs).
+    Dotted {
+        /// Legend entry.
+        label: &'a str,
+        /// Abscissae.
+        x: &'a [f64],
+        /// Ordinates, as many as `x`.
+        y: &'a [f64],
+    },
     /// Dots at the points (x, y).
     Points {
         /// Legend entry.
@@ -90,6 +105,9 @@ pub struct Panel<'a> {
     pub marks: Vec<Mark<'a>>,
     /// Both axes at the same scale, so a circular track looks circular.
     pub equal_axes: bool,
+    /// Logarithmic (x, y) axes, for sweeps over decades; a value that is not positive is not
+    /// drawn on a log axis.
+    pub log_axes: (bool, bool),
 }
 
 impl Panel<'_> {
@@ -131,99 +149,6 @@ fn register_font() -> io::Result<()> {
     }
 }
 
-/// Decimals that tell ten ticks across `span` apart: a tension of 20 000 N varying by 1 mN
-/// needs labels like 20000.0005, not ten times "20000.0".
-pub(super) fn decimals(span: f64) -> usize {
-    let step = span.abs() / 10.0;
-    if step > 0.0 && step.is_finite() {
-        (-step.log10().floor()).clamp(0.0, 12.0) as usize
-    } else {
-        1
-    }
-}
-
-/// The axis range of `values`, padded by 2 %. A signal flat to within a millionth of its size
-/// is drawn flat, in a band of +-0.1 % (or +-0.5 around zero), rather than magnifying its
-/// rounding noise.
-fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (lo, hi) = values
-        .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
-            (l.min(v), h.max(v))
-        });
-    let magnitude = lo.abs().max(hi.abs());
-    if lo > hi {
-        (0.0, 1.0)
-    } else if hi - lo <= 1e-6 * magnitude || hi - lo < 1e-12 {
-        let pad = if magnitude > 1e-9 {
-            1e-3 * magnitude
-        } else {
-            0.5
-        };
-        (lo - pad, hi + pad)
-    } else {
-        (lo - 0.02 * (hi - lo), hi + 0.02 * (hi - lo))
-    }
-}
-
-/// A tick label with `digits` decimals; "-0.0" is printed "0.0".
-fn tick(v: f64, digits: usize) -> String {
-    let s = format!("{v:.digits$}");
-    match s.strip_prefix('-') {
-        Some(unsigned) if unsigned.chars().all(|c| c == '0' || c == '.') => unsigned.into(),
-        _ => s,
-    }
-}
-
-/// The corner whose legend box would hide the fewest points, upper right when it is free:
-/// the box is taken as 30 % of the width and 16 px per entry high, in a plotting area of
-/// `pixels`. Levels do not count: a level under the legend is still named in it.
-fn legend_corner(
-    marks: &[Mark],
-    x: (f64, f64),
-    y: (f64, f64),
-    pixels: (u32, u32),
-) -> SeriesLabelPosition {
-    let entries = marks.len() as f64;
-    let tall = ((16.0 * entries + 20.0) / f64::from(pixels.1.max(1))).min(1.0);
-    let (bw, bh) = (0.3 * (x.1 - x.0), tall * (y.1 - y.0));
-    let corners = [
-        (SeriesLabelPosition::UpperRight, x.1 - bw, y.1 - bh),
-        (SeriesLabelPosition::UpperLeft, x.0, y.1 - bh),
-        (SeriesLabelPosition::LowerRight, x.1 - bw, y.0),
-        (SeriesLabelPosition::LowerLeft, x.0, y.0),
-    ];
-    let hidden = |&(_, bx, by): &(SeriesLabelPosition, f64, f64)| -> usize {
-        let inside = |px: f64, py: f64| px >= bx && px <= bx + bw && py >= by && py <= by + bh;
-        marks
-            .iter()
-            .map(|m| match *m {
-                Mark::Line { x, y, .. } | Mark::Points { x, y, .. } => {
-                    x.iter().zip(y).filter(|(&px, &py)| inside(px, py)).count()
-                }
-                Mark::Level { .. } => 0,
-            })
-            .sum()
-    };
-    // min_by_key keeps the first of equals: the upper right when nothing is hidden anywhere.
-    corners
-        .iter()
-        .min_by_key(|c| hidden(c))
-        .map_or(SeriesLabelPosition::UpperRight, |c| c.0.clone())
-}
-
-/// Widens the shorter of the two ranges about its centre so that a metre spans as many
-/// pixels on both axes of a plotting area of `pixels` (width, height).
-fn equalize(x: (f64, f64), y: (f64, f64), pixels: (u32, u32)) -> ((f64, f64), (f64, f64)) {
-    let (w, h) = (f64::from(pixels.0.max(1)), f64::from(pixels.1.max(1)));
-    let per_pixel = ((x.1 - x.0) / w).max((y.1 - y.0) / h);
-    let around = |(lo, hi): (f64, f64), px: f64| {
-        let (c, half) = (0.5 * (lo + hi), 0.5 * per_pixel * px);
-        (c - half, c + half)
-    };
-    (around(x, w), around(y, h))
-}
-
 /// Draws `panels` stacked under `title` into the PNG file `path`, of [`size`] pixels.
 pub fn draw(path: &Path, title: &str, panels: &[Panel]) -> io::Result<()> {
     register_font()?;
@@ -246,12 +171,22 @@ fn draw_panel(area: &DrawingArea<BitMapBackend, Shift>, panel: &Panel) -> io::Re
         area.titled(panel.title, ("sans-serif", 18))
             .map_err(io_err)?
     };
-    let xs = panel.marks.iter().flat_map(|m| match m {
-        Mark::Line { x, .. } | Mark::Points { x, .. } => x.iter().copied(),
+    let placed = place(&panel.marks, panel.log_axes);
+    let marks: Vec<Mark> = placed
+        .iter()
+        .map(|p| match p {
+            Placed::Line(label, x, y) => Mark::Line { label, x, y },
+            Placed::Dotted(label, x, y) => Mark::Dotted { label, x, y },
+            Placed::Points(label, x, y) => Mark::Points { label, x, y },
+            Placed::Level(label, y) => Mark::Level { label, y: *y },
+        })
+        .collect();
+    let xs = marks.iter().flat_map(|m| match m {
+        Mark::Line { x, .. } | Mark::Dotted { x, .. } | Mark::Points { x, .. } => x.iter().copied(),
         Mark::Level { .. } => [].iter().copied(),
     });
-    let ys = panel.marks.iter().flat_map(|m| match m {
-        Mark::Line { y, .. } | Mark::Points { y, .. } => y.iter().copied(),
+    let ys = marks.iter().flat_map(|m| match m {
+        Mark::Line { y, .. } | Mark::Dotted { y, .. } | Mark::Points { y, .. } => y.iter().copied(),
         Mark::Level { y, .. } => std::slice::from_ref(y).iter().copied(),
     });
     let (mut x, mut y) = (range(xs), range(ys));
@@ -263,75 +198,139 @@ fn draw_panel(area: &DrawingArea<BitMapBackend, Shift>, panel: &Panel) -> io::Re
     if panel.equal_axes {
         (x, y) = equalize(x, y, plot);
     }
-    let mut chart = ChartBuilder::on(&area)
-        .margin(MARGIN)
-        .x_label_area_size(X_LABELS)
-        .y_label_area_size(Y_LABELS)
-        .build_cartesian_2d(x.0..x.1, y.0..y.1)
-        .map_err(io_err)?;
-    let (x_digits, y_digits) = (decimals(x.1 - x.0), decimals(y.1 - y.0));
-    let fx = move |v: &f64| tick(*v, x_digits);
-    let fy = move |v: &f64| tick(*v, y_digits);
-    chart
-        .configure_mesh()
-        .x_desc(panel.axes.0)
-        .y_desc(panel.axes.1)
-        .x_label_formatter(&fx)
-        .y_label_formatter(&fy)
-        .draw()
-        .map_err(io_err)?;
-    let (mut curves, mut levels) = (0, 0);
-    for mark in &panel.marks {
-        let colour = if let Mark::Level { .. } = mark {
-            levels += 1;
-            LEVEL_COLOURS[(levels - 1) % LEVEL_COLOURS.len()]
+    let axes = Axes {
+        panel,
+        marks: &marks,
+        x,
+        y,
+        corner: legend_corner(&marks, x, y, plot),
+    };
+    let log = scale::LogAxis::new;
+    match panel.log_axes {
+        (false, false) => axes.draw(&area, x.0..x.1, y.0..y.1),
+        (true, false) => axes.draw(&area, log(x), y.0..y.1),
+        (false, true) => axes.draw(&area, x.0..x.1, log(y)),
+        (true, true) => axes.draw(&area, log(x), log(y)),
+    }
+}
+
+/// A panel's marks at their positions and the ranges of its axes, to be drawn on axes of
+/// either kind.
+struct Axes<'a, 'm> {
+    panel: &'a Panel<'a>,
+    marks: &'a [Mark<'m>],
+    x: (f64, f64),
+    y: (f64, f64),
+    corner: SeriesLabelPosition,
+}
+
+impl Axes<'_, '_> {
+    /// The tick label of position `v` on an axis of `span` (linear) or a log axis.
+    fn label(v: f64, log: bool, span: f64) -> String {
+        if log {
+            scale::log_label(v)
         } else {
-            curves += 1;
-            COLOURS[(curves - 1) % COLOURS.len()]
-        };
-        let line = colour.stroke_width(2);
-        let (label, drawn) = match *mark {
-            Mark::Line { label, x, y } => (
-                label,
-                chart.draw_series(LineSeries::new(
-                    x.iter().copied().zip(y.iter().copied()),
-                    line,
-                )),
-            ),
-            Mark::Points { label, x, y } => (
-                label,
-                chart.draw_series(
-                    x.iter()
-                        .zip(y)
-                        .map(|(&a, &b)| Circle::new((a, b), 4, colour.filled())),
-                ),
-            ),
-            Mark::Level { label, y: level } => (
-                label,
-                chart.draw_series(DashedLineSeries::new(
-                    [(x.0, level), (x.1, level)],
-                    10,
-                    6,
-                    line,
-                )),
-            ),
-        };
-        let entry = drawn.map_err(io_err)?.label(label);
-        if matches!(mark, Mark::Points { .. }) {
-            entry.legend(move |(px, py)| Circle::new((px + 10, py), 4, colour.filled()));
-        } else {
-            entry.legend(move |(px, py)| PathElement::new(vec![(px, py), (px + 20, py)], line));
+            tick(v, decimals(span))
         }
     }
-    if panel.marks.len() < 2 {
-        // One curve is named by the axis; a legend would only hide data.
-        return Ok(());
+
+    fn draw<X, Y>(self, area: &DrawingArea<BitMapBackend, Shift>, xs: X, ys: Y) -> io::Result<()>
+    where
+        X: AsRangedCoord<Value = f64>,
+        Y: AsRangedCoord<Value = f64>,
+        X::CoordDescType: ValueFormatter<f64>,
+        Y::CoordDescType: ValueFormatter<f64>,
+    {
+        let Axes {
+            panel,
+            marks,
+            x,
+            y,
+            corner,
+        } = self;
+        let mut chart = ChartBuilder::on(area)
+            .margin(MARGIN)
+            .x_label_area_size(X_LABELS)
+            .y_label_area_size(Y_LABELS)
+            .build_cartesian_2d(xs, ys)
+            .map_err(io_err)?;
+        let (log_x, log_y) = panel.log_axes;
+        let fx = move |v: &f64| Self::label(*v, log_x, x.1 - x.0);
+        let fy = move |v: &f64| Self::label(*v, log_y, y.1 - y.0);
+        chart
+            .configure_mesh()
+            .x_desc(panel.axes.0)
+            .y_desc(panel.axes.1)
+            .x_label_formatter(&fx)
+            .y_label_formatter(&fy)
+            .draw()
+            .map_err(io_err)?;
+        let (mut curves, mut levels) = (0, 0);
+        for mark in marks {
+            let colour = if let Mark::Level { .. } = mark {
+                levels += 1;
+                LEVEL_COLOURS[(levels - 1) % LEVEL_COLOURS.len()]
+            } else {
+                curves += 1;
+                COLOURS[(curves - 1) % COLOURS.len()]
+            };
+            let line = colour.stroke_width(2);
+            let (label, drawn) = match *mark {
+                Mark::Line { label, x, y } => (
+                    label,
+                    chart.draw_series(LineSeries::new(
+                        x.iter().copied().zip(y.iter().copied()),
+                        line,
+                    )),
+                ),
+                Mark::Dotted { label, x, y } => {
+                    let xy = || x.iter().copied().zip(y.iter().copied());
+                    chart
+                        .draw_series(xy().map(|p| Circle::new(p, 4, colour.filled())))
+                        .map_err(io_err)?;
+                    (label, chart.draw_series(LineSeries::new(xy(), line)))
+                }
+                Mark::Points { label, x, y } => (
+                    label,
+                    chart.draw_series(
+                        x.iter()
+                            .zip(y)
+                            .map(|(&a, &b)| Circle::new((a, b), 4, colour.filled())),
+                    ),
+                ),
+                Mark::Level { label, y: level } => (
+                    label,
+                    chart.draw_series(DashedLineSeries::new(
+                        [(x.0, level), (x.1, level)],
+                        10,
+                        6,
+                        line,
+                    )),
+                ),
+            };
+            let entry = drawn.map_err(io_err)?.label(label);
+            if matches!(mark, Mark::Points { .. }) {
+                entry.legend(move |(px, py)| Circle::new((px + 10, py), 4, colour.filled()));
+            } else if matches!(mark, Mark::Dotted { .. }) {
+                entry.legend(move |(px, py)| {
+                    EmptyElement::at((px, py))
+                        + PathElement::new(vec![(0, 0), (20, 0)], line)
+                        + Circle::new((10, 0), 4, colour.filled())
+                });
+            } else {
+                entry.legend(move |(px, py)| PathElement::new(vec![(px, py), (px + 20, py)], line));
+            }
+        }
+        if marks.len() < 2 {
+            // One curve is named by the axis; a legend would only hide data.
+            return Ok(());
+        }
+        chart
+            .configure_series_labels()
+            .position(corner)
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(io_err)
     }
-    chart
-        .configure_series_labels()
-        .position(legend_corner(&panel.marks, x, y, plot))
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .draw()
-        .map_err(io_err)
 }

@@ -2,8 +2,10 @@
 //! with its accuracy figures ([`Summary`]), the PNG plots of a run ([`Plots`]), and the chart
 //! drawing both the plots and the campaigns' figures use ([`chart`]).
 
+mod axes;
 pub mod chart;
 mod plots;
+mod scale;
 mod summary;
 
 pub use plots::{Plots, PLOT_FILES};

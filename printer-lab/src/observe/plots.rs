@@ -92,6 +92,7 @@ fn plot(
         axes,
         marks,
         equal_axes,
+        log_axes: (false, false),
     };
     chart::draw(&path, caption, &[panel])?;
     Ok(path)

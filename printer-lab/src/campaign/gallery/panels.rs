@@ -8,12 +8,15 @@ use crate::campaign::figure::{Curve, Figure, PanelSpec};
 use crate::campaign::variant::Variant;
 
 /// What a time panel draws of a run: outputs (legend label, name), axis, unit factor, and
-/// horizontal levels in that unit.
+/// horizontal levels in that unit; or, for a tracking error, the distance of a point's
+/// outputs from the reference (the true error, where the Controller's `e_A`, `e_B` are its
+/// estimates).
 pub(super) struct Quantity {
     outputs: &'static [(&'static str, &'static str)],
     axis: &'static str,
     scale: f64,
     levels: &'static [(&'static str, f64)],
+    error_of: Option<[&'static str; 2]>,
 }
 
 pub(super) const fn quantity(
@@ -26,13 +29,20 @@ pub(super) const fn quantity(
         axis,
         scale,
         levels: &[],
+        error_of: None,
     }
 }
 
-pub(super) const E_A: Quantity = quantity(&[("e_A", "e_A")], "coarse error e_A [mm]", 1e3);
-/// The nozzle error with the thesis's accuracy bands: 1 mm desired, 5 mm acceptable.
+/// The coarse error: the unit's (x_A, y_A) from the reference.
+pub(super) const E_A: Quantity = Quantity {
+    error_of: Some(["x_A", "y_A"]),
+    ..quantity(&[("e_A", "e_A")], "coarse error e_A [mm]", 1e3)
+};
+/// The nozzle error, the plate's (x_B, y_B) from the reference, with the thesis's accuracy
+/// bands: 1 mm desired, 5 mm acceptable.
 pub(super) const E_B: Quantity = Quantity {
     levels: &[("1 mm", 1.0), ("5 mm", 5.0)],
+    error_of: Some(["x_B", "y_B"]),
     ..quantity(&[("e_B", "e_B")], "nozzle error e_B [mm]", 1e3)
 };
 pub(super) const TORQUES: Quantity = quantity(
@@ -105,12 +115,20 @@ pub(super) fn time_panel(
                 (true, false) => (*run_label).to_string(),
                 (false, _) => (*label).to_string(),
             };
-            curves.push(Curve::Trace {
-                label,
-                run: (*run).to_string(),
-                x: TIME,
-                y: output,
-                scale: q.scale,
+            curves.push(match q.error_of {
+                Some(point) => Curve::Error {
+                    label,
+                    run: (*run).to_string(),
+                    point,
+                    scale: q.scale,
+                },
+                None => Curve::Trace {
+                    label,
+                    run: (*run).to_string(),
+                    x: TIME,
+                    y: output,
+                    scale: q.scale,
+                },
             });
         }
     }
@@ -123,6 +141,7 @@ pub(super) fn time_panel(
         axes: ("t [s]", q.axis),
         curves,
         equal_axes: false,
+        log_axes: (false, false),
     }
 }
 
@@ -156,6 +175,7 @@ pub(super) fn track_panel(runs: &[(String, String)]) -> PanelSpec {
         axes: ("x [m]", "y [m]"),
         curves,
         equal_axes: true,
+        log_axes: (false, false),
     }
 }
 
@@ -182,6 +202,7 @@ pub(super) fn wind_figure() -> Figure {
             scale: 1e3,
         }],
         equal_axes: false,
+        log_axes: (false, false),
     };
     Figure {
         panels: vec![

@@ -99,6 +99,7 @@ fn misalignment_figures(
             },
         ],
         equal_axes: true,
+        log_axes: (false, false),
     };
     let (on_nominal, online) = (names(setups), names(identified));
     [
@@ -232,6 +233,11 @@ pub fn thesis(runs: &[RunSpec], facts: &mut dyn Facts) -> Result<Vec<Figure>, Ca
             "before dual-stage",
             "_before",
             "the controller before the improvements",
+        ),
+        (
+            "realistic dual-stage",
+            "_realistic",
+            "the improved controller, realistic instruments and drives",
         ),
     ] {
         for (thesis, track, name) in [

@@ -14,7 +14,9 @@ use super::catalog::{
 use super::facts::Facts;
 use super::figure::{Curve, Figure, PanelSpec};
 use super::trace::tracer;
-use super::{write_report, CampaignError, Gallery, Metrics, RunFailure, RunResult, FIGURES};
+use super::{
+    write_report, CampaignError, Gallery, Limited, Metrics, RunFailure, RunResult, FIGURES,
+};
 use crate::observe::Summary;
 
 /// Track lengths (m) at which [`Known`] puts the durations, and its anchors (m): round values
@@ -36,7 +38,27 @@ impl Facts for Known {
     fn nominal_anchors(&mut self) -> Result<[[f64; 2]; 4], CampaignError> {
         Ok(ANCHORS)
     }
+    fn parameter(&mut self, component: &str, variable: &str) -> Result<f64, CampaignError> {
+        let name = format!("{component}.{variable}");
+        Ok(DEFAULTS
+            .iter()
+            .find(|(n, _)| *n == name)
+            .unwrap_or_else(|| panic!("no default of {name}"))
+            .1)
+    }
 }
+
+/// The defaults [`Known`] gives the swept parameters (SI units).
+const DEFAULTS: [(&str, f64); 8] = [
+    ("Sensors.tracker_noise", 50e-6),
+    ("Sensors.tracker_latency", 5e-3),
+    ("Sensors.tracker_rate", 1000.0),
+    ("Sensors.encoder_counts", 8192.0),
+    ("Sensors.loadcell_noise", 20.0),
+    ("Sensors.loadcell_bias", 100.0),
+    ("Coarse.motor_tau_max", 12000.0),
+    ("Coarse.motor_time_constant", 1e-3),
+];
 
 fn known() -> Known {
     Known { asked: Vec::new() }
@@ -68,10 +90,10 @@ fn campaigns_have_unique_run_names_and_positive_stop_times() {
         "the quick campaign's runs have fixed stop times"
     );
     // 6 stages x 4 tracks x 3 speeds, 4 wind runs, 10 set-ups on the nominal and 10 on the
-    // identified anchors, 1 deflection, 9 dual-stage with the improved controller and 9 with
-    // the one before.
+    // identified anchors, 1 deflection, 9 dual-stage with the improved controller, 9 with
+    // the one before, 9 with the improved one and the realistic instruments and drives.
     let thesis = find("thesis").unwrap().runs(&mut facts).unwrap();
-    assert_eq!(thesis.len(), 115);
+    assert_eq!(thesis.len(), 124);
     assert!(find("hurricane").is_none());
     // A whole track runs for the Controller's duration plus 2 s to settle.
     let stop = |name: &str| thesis.iter().find(|r| r.name == name).unwrap().stop;
@@ -177,15 +199,13 @@ fn figures_draw_runs_of_their_campaign_and_only_those_runs_keep_a_trace() {
         .unwrap();
     assert_eq!(points[1][0][0], ANCHORS[0][0] + dx_1);
     // 6-1 to 6-15, 6-17, 8-2 to 8-5, and 8-2 to 8-4 again with the controller before the
-    // improvements; 6-16 is a schematic.
-    assert_eq!(gallery.figures.len(), 23);
+    // improvements and with the realistic instruments and drives; 6-16 is a schematic.
+    assert_eq!(gallery.figures.len(), 26);
     assert_eq!(gallery.not_drawn[0].0, "6-16");
+    // The runs of the stage tables, the misaligned set-ups and the wind twins that no figure
+    // draws keep no trace.
     let traced = runs.iter().filter(|r| !r.trace.is_empty()).count();
-    assert!(
-        traced < runs.len() / 2,
-        "{traced} of {} runs traced",
-        runs.len()
-    );
+    assert_eq!(traced, 65, "of {} runs", runs.len());
 }
 
 /// A run of `name` with a trace of e_A = t over 1 s, as a campaign run would leave it.
@@ -208,6 +228,8 @@ fn traced_run(name: &str) -> RunResult {
             summary: Summary::new().report(),
             peak_torque: 0.0,
             wind_deflection: None,
+            limited: Limited::default(),
+            nozzle_settled: None,
         }),
         trace: Some(tracer.into_series()),
     }
@@ -243,6 +265,7 @@ fn error_figure(file: &str, run: &str, output: &'static str) -> Figure {
                 scale: 1e3,
             }],
             equal_axes: false,
+            log_axes: (false, false),
         }],
     }
 }
@@ -263,6 +286,7 @@ fn a_figure_whose_run_failed_is_a_line_in_the_report_and_the_others_are_drawn() 
             error_figure("missing.png", "good", "sag_1"),
         ],
         not_drawn: &[("6-16", "a schematic")],
+        findings: |_| "\n## Findings of the test\n".into(),
     };
     // A file of an earlier campaign is not left to pass for this one's.
     std::fs::create_dir_all(dir.path().join(FIGURES)).unwrap();
@@ -270,6 +294,7 @@ fn a_figure_whose_run_failed_is_a_line_in_the_report_and_the_others_are_drawn() 
     let report = write_report(dir.path(), "test", &results, &gallery, Duration::ZERO).unwrap();
     let text = std::fs::read_to_string(report).unwrap();
     assert!(text.contains("![error](figures/good.png)"), "{text}");
+    assert!(text.contains("\n## Findings of the test\n"), "{text}");
     assert!(
         text.contains("- error (`bad.png`) is not drawn: run(s) bad failed."),
         "{text}"
@@ -289,3 +314,5 @@ fn a_figure_whose_run_failed_is_a_line_in_the_report_and_the_others_are_drawn() 
     assert!(!figures.join("bad.png").exists());
     assert!(!figures.join("missing.png").exists());
 }
+
+mod sweeps;
