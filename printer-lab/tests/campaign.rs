@@ -1,7 +1,9 @@
 //! The `quick` campaign through the packaged printer FMUs, asserting the qualitative findings
 //! of the thesis experiments with the metrics of this project's runs (runs are deterministic:
-//! the wind is seeded), and the PNG figures of its report; and what a plan reads of the
-//! printer system through the engine.
+//! the wind is seeded; like the thesis's experiments they run on ideal instruments and
+//! drives), and the PNG figures of its report; and what a plan reads of the printer system
+//! through the engine. Where the sampled controller's results differ from the thesis's
+//! findings, the assertion says so (a finding that changed is a result).
 //!
 //! It needs `target/fmu/printer.ssp` (or `ORCHESTRATOR_PRINTER_SSP=path.ssp`); when it is
 //! missing the test builds it with `cargo xtask package`, as `run.sh` does.
@@ -110,9 +112,9 @@ fn the_quick_campaign_shows_the_thesis_findings() {
     let pi = coarse_max(&results, "nominal hinf+ff+pi spiral 0.3");
     assert!((50e-3..70e-3).contains(&hinf), "H-inf only: {hinf}");
     assert!(ff < hinf / 100.0, "FF {ff} against H-inf {hinf}");
-    // With the plant matching the controller's model the PI does not lower it further: it adds
-    // to it (the thesis's reduction at 0.3 m/s is not reproduced; see the report).
-    assert!(pi > ff && pi < 0.5e-3, "PI {pi} against FF {ff}");
+    // With the plant matching the controller's model the sampled PI lowers it by a few per
+    // cent only (the thesis's -50 % at 0.3 m/s is not reproduced; see the report).
+    assert!(pi < ff && pi > 0.9 * ff, "PI {pi} against FF {ff}");
     // The thesis's setting for the PI: misaligned anchors and the controller on its nominal
     // geometry, so the FF works from a wrong cable geometry (worse than H-inf alone; with the
     // anchors identified online, the default, the FF stays below 1 mm here). The PI lowers
@@ -139,28 +141,32 @@ fn the_quick_campaign_shows_the_thesis_findings() {
         ff_mis.rms
     );
 
-    // Fine stage: the nozzle error under half the coarse one, all of the time within 1 mm.
+    // Fine stage: the nozzle error below the coarse one, all of the time within 1 mm. (Under
+    // the order-dependent controller before the sampled one it was under half of it: the
+    // sampled controller's coarse error is lower, its nozzle error a little higher.)
     let dual = metrics(&results, "nominal hinf+ff+pi+fine spiral 0.3");
     let (coarse, nozzle) = (
         dual.summary.coarse_error.unwrap(),
         dual.summary.nozzle_error.unwrap(),
     );
     assert!(
-        nozzle.max < 0.5 * coarse.max,
+        nozzle.max < 0.7 * coarse.max && nozzle.max < 0.25e-3,
         "nozzle {} coarse {}",
         nozzle.max,
         coarse.max
     );
     assert_eq!(nozzle.within_1mm, 1.0);
 
-    // Wind: centimetres of deflection open loop, hundredths of a millimetre closed loop.
+    // Wind: centimetres of deflection open loop, tenths of a millimetre closed loop (the
+    // thesis's order of 1e-4 m; the controller before the sampled one, with a wind
+    // feed-forward, left hundredths).
     let open = metrics(&results, "open-loop wind").wind_deflection.unwrap();
     let closed = metrics(&results, "closed-loop wind")
         .wind_deflection
         .unwrap();
     assert!(open > 10e-3, "open-loop deflection {open}");
-    assert!(open > 10.0 * closed, "open {open} closed {closed}");
-    assert!(closed < 0.2e-3, "closed-loop deflection {closed}");
+    assert!(open > 30.0 * closed, "open {open} closed {closed}");
+    assert!(closed < 0.5e-3, "closed-loop deflection {closed}");
 
     // Peak torque and tension are reported, in the range of this track's loads.
     assert!(
@@ -175,15 +181,15 @@ fn the_quick_campaign_shows_the_thesis_findings() {
     assert_eq!(report, dir.path().join(REPORT));
     let text = std::fs::read_to_string(report).unwrap();
     assert!(
-        text.contains("| nominal hinf+ff spiral 0.3 | 0.270 |"),
+        text.contains("| nominal hinf+ff spiral 0.3 | 0.316 |"),
         "{text}"
     );
     assert!(
-        text.contains("open loop 16.38 mm, closed loop 0.0253 mm"),
+        text.contains("open loop 15.59 mm, closed loop 0.3018 mm"),
         "{text}"
     );
     assert!(
-        text.contains("Nominal design: 0.3 m/s: 59.46 -> 0.27 mm"),
+        text.contains("Nominal design: 0.3 m/s: 60.03 -> 0.32 mm"),
         "{text}"
     );
     assert!(!text.contains("not drawn"), "{text}");

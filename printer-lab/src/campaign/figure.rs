@@ -54,7 +54,7 @@ pub enum Curve {
         scale: f64,
     },
     /// A metric of each run against a value of the swept factor, times `scale`, as a line with
-    /// a dot at each run; failed runs have no point.
+    /// a dot at each run; the line breaks at a failed run (see [`Curve::Failed`]).
     Sweep {
         /// Legend entry.
         label: String,
@@ -64,6 +64,14 @@ pub enum Curve {
         points: Vec<(f64, String)>,
         /// Factor on the metric.
         scale: f64,
+    },
+    /// The runs of `points` that failed, as dots above everything else in the panel at their
+    /// abscissae: a sweep's failed runs (the unstable ones) stay in sight.
+    Failed {
+        /// Legend entry.
+        label: String,
+        /// (abscissa, run) pairs.
+        points: Vec<(f64, String)>,
     },
     /// Fixed points (x, y), drawn as dots.
     Points {
@@ -172,7 +180,10 @@ impl Curve {
                 .into_iter()
                 .flat_map(|r| [(r.as_str(), "x_A"), (r.as_str(), "y_A")])
                 .collect(),
-            Curve::Sweep { .. } | Curve::Points { .. } | Curve::Level { .. } => Vec::new(),
+            Curve::Sweep { .. }
+            | Curve::Failed { .. }
+            | Curve::Points { .. }
+            | Curve::Level { .. } => Vec::new(),
         }
     }
 }
@@ -183,6 +194,27 @@ enum Drawn<'a> {
     Dotted(&'a str, Vec<f64>, Vec<f64>),
     Points(&'a str, Vec<f64>, Vec<f64>),
     Level(&'a str, f64),
+}
+
+/// Where a panel's failed runs are drawn: a fifth of its span above its highest value (a
+/// fifth of a decade on a log axis); none without a value.
+fn above(curves: &[Drawn], log: bool) -> Option<f64> {
+    let values = curves.iter().flat_map(|c| match c {
+        Drawn::Line(_, _, y) | Drawn::Dotted(_, _, y) | Drawn::Points(_, _, y) => y.clone(),
+        Drawn::Level(_, y) => vec![*y],
+    });
+    let finite: Vec<f64> = values
+        .filter(|v| v.is_finite() && (!log || *v > 0.0))
+        .collect();
+    let hi = finite.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let lo = finite.iter().copied().fold(f64::INFINITY, f64::min);
+    if finite.is_empty() {
+        None
+    } else if log {
+        Some(hi * (hi / lo).powf(0.2).max(10f64.powf(0.2)))
+    } else {
+        Some(hi + 0.2 * (hi - lo).max(hi.abs().max(1e-12)))
+    }
 }
 
 impl Figure {
@@ -290,14 +322,19 @@ impl Figure {
                     } => {
                         let value = |run: &str| {
                             let r = results.iter().find(|r| r.spec.name == run)?;
-                            metric.of(r.outcome.as_ref().ok()?)
+                            match &r.outcome {
+                                Ok(m) => Some(metric.of(m).map_or(f64::NAN, |v| scale * v)),
+                                Err(_) => Some(f64::NAN),
+                            }
                         };
                         let (x, y) = points
                             .iter()
-                            .filter_map(|(x, run)| Some((*x, scale * value(run)?)))
+                            .filter_map(|(x, run)| Some((*x, value(run)?)))
                             .unzip();
                         Drawn::Dotted(label, x, y)
                     }
+                    // Drawn last, above what the others draw.
+                    Curve::Failed { .. } => continue,
                     Curve::Points { label, xy } => Drawn::Points(
                         label,
                         xy.iter().map(|p| p[0]).collect(),
@@ -305,6 +342,25 @@ impl Figure {
                     ),
                     Curve::Level { label, y } => Drawn::Level(label, *y),
                 });
+            }
+            let top = above(&curves, panel.log_axes.1);
+            for curve in &panel.curves {
+                let (Curve::Failed { label, points }, Some(y)) = (curve, top) else {
+                    continue;
+                };
+                let failed = |run: &String| {
+                    results
+                        .iter()
+                        .any(|r| &r.spec.name == run && r.outcome.is_err())
+                };
+                let x: Vec<f64> = points
+                    .iter()
+                    .filter(|(_, run)| failed(run))
+                    .map(|(x, _)| *x)
+                    .collect();
+                if !x.is_empty() {
+                    curves.push(Drawn::Points(label, x.clone(), vec![y; x.len()]));
+                }
             }
             drawn.push(curves);
         }

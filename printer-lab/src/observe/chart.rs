@@ -284,11 +284,20 @@ impl Axes<'_, '_> {
                     )),
                 ),
                 Mark::Dotted { label, x, y } => {
-                    let xy = || x.iter().copied().zip(y.iter().copied());
+                    let xy: Vec<(f64, f64)> = x.iter().copied().zip(y.iter().copied()).collect();
+                    let dots = xy.iter().filter(|p| p.1.is_finite());
                     chart
-                        .draw_series(xy().map(|p| Circle::new(p, 4, colour.filled())))
+                        .draw_series(dots.map(|&p| Circle::new(p, 4, colour.filled())))
                         .map_err(io_err)?;
-                    (label, chart.draw_series(LineSeries::new(xy(), line)))
+                    // The line breaks at a gap (a non-finite ordinate): one series per stretch.
+                    let stretches = xy.split(|p| !p.1.is_finite()).filter(|s| !s.is_empty());
+                    for stretch in stretches.clone().skip(1) {
+                        chart
+                            .draw_series(LineSeries::new(stretch.iter().copied(), line))
+                            .map_err(io_err)?;
+                    }
+                    let first = stretches.take(1).flatten().copied();
+                    (label, chart.draw_series(LineSeries::new(first, line)))
                 }
                 Mark::Points { label, x, y } => (
                     label,

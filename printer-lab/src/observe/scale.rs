@@ -73,7 +73,19 @@ pub(super) fn place<'a>(marks: &[Mark<'a>], log: (bool, bool)) -> Vec<Placed<'a>
                 Some(Placed::Line(label, x, y))
             }
             Mark::Dotted { label, x, y } => {
-                let (x, y) = points(x, y);
+                // A gap (a non-finite ordinate) stays one, to break the line there.
+                let (x, y) = x
+                    .iter()
+                    .zip(y)
+                    .filter_map(|(&a, &b)| {
+                        let b = if b.is_finite() {
+                            position(b, log.1)?
+                        } else {
+                            f64::NAN
+                        };
+                        Some((position(a, log.0)?, b))
+                    })
+                    .unzip();
                 Some(Placed::Dotted(label, x, y))
             }
             Mark::Points { label, x, y } => {

@@ -51,6 +51,8 @@ struct Verdict {
     weakest: Option<Point>,
     past: Option<Point>,
     crossing: Option<f64>,
+    /// Points weaker than `past` that hold again (a sweep need not be monotonic).
+    again: Option<Point>,
 }
 
 fn verdict(points: &[Point], limit: f64, log: bool) -> Verdict {
@@ -74,10 +76,12 @@ fn verdict(points: &[Point], limit: f64, log: bool) -> Verdict {
         }
         _ => None,
     };
+    let again = points.iter().skip(k + 1).find(|p| holds(p)).copied();
     Verdict {
         weakest,
         past,
         crossing,
+        again,
     }
 }
 
@@ -116,10 +120,21 @@ fn row(results: &[RunResult], f: &Factor, metric: Metric) -> String {
     );
     let margin = verdict(&points, MARGIN, f.log);
     let goal = verdict(&points, GOAL, f.log);
-    let weakest = |v: &Verdict| match (v.weakest, v.past) {
-        (Some(w), None) => format!("{} ({}), the whole grid", value(w.value, f), mm(w.error)),
-        (Some(w), Some(_)) => format!("{} ({})", value(w.value, f), mm(w.error)),
-        (None, _) => "none on the grid".into(),
+    let weakest = |v: &Verdict| {
+        let mut s = match (v.weakest, v.past) {
+            (Some(w), None) => format!("{} ({}), the whole grid", value(w.value, f), mm(w.error)),
+            (Some(w), Some(_)) => format!("{} ({})", value(w.value, f), mm(w.error)),
+            (None, _) => "none on the grid".into(),
+        };
+        if let Some(a) = v.again {
+            let _ = write!(
+                s,
+                "; holds again at {} ({})",
+                value(a.value, f),
+                mm(a.error)
+            );
+        }
+        s
     };
     let past = margin.past.map_or_else(
         || "-".into(),
@@ -205,8 +220,9 @@ mod tests {
         let v = verdict(&points, MARGIN, false);
         assert_eq!(v.weakest, Some(points[0]));
         assert_eq!(v.crossing, None, "no number past it to interpolate to");
+        assert_eq!(v.again, Some(points[2]), "holds again past the failure");
         let all = verdict(&points[..1], MARGIN, false);
-        assert_eq!((all.past, all.crossing), (None, None));
+        assert_eq!((all.past, all.crossing, all.again), (None, None, None));
         let none = verdict(&[p(1.0, Some(0.6e-3))], MARGIN, false);
         assert_eq!(none.weakest, None);
     }

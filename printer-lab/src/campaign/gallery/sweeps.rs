@@ -43,6 +43,10 @@ pub fn sensors(runs: &[RunSpec], _facts: &mut dyn Facts) -> Result<Vec<Figure>, 
                 sweep(format!("from {START} s on"), Metric::NozzleSettled),
             ];
             curves.extend(limits());
+            curves.push(Curve::Failed {
+                label: "failed (stopped)".into(),
+                points,
+            });
             let slug = f.name.replace([' ', '-'], "_");
             Figure {
                 file: format!("sweep_{slug}.png"),
@@ -51,7 +55,8 @@ pub fn sensors(runs: &[RunSpec], _facts: &mut dyn Facts) -> Result<Vec<Figure>, 
                 caption: format!(
                     "Max nozzle error (true: the plate's x_B, y_B from the reference) against \
                      the {} [{}], every other factor at its default; full story at 0.5 m/s, \
-                     wind, misalignment set-up {}, deflection. A failed run has no point.",
+                     wind, misalignment set-up {}, deflection. The runs that failed (stopped \
+                     early) are the dots above the lines.",
                     f.name,
                     f.unit.0,
                     crate::campaign::budget::SETUP
@@ -71,23 +76,30 @@ pub fn sensors(runs: &[RunSpec], _facts: &mut dyn Facts) -> Result<Vec<Figure>, 
 /// The pre-tension's figure: peak tension, max coarse error and max nozzle error against the
 /// least pre-tension torque, one line per track.
 pub fn pretension(runs: &[RunSpec], _facts: &mut dyn Facts) -> Result<Vec<Figure>, CampaignError> {
+    let points = |track: &str| -> Vec<(f64, String)> {
+        LEVELS
+            .iter()
+            .map(|&l| (l, pretension::name(track, l)))
+            .filter(|(_, name)| runs.iter().any(|r| &r.name == name))
+            .collect()
+    };
     let panel = |axis: &'static str, metric, scale, log: bool, levels: bool| {
         let mut curves: Vec<Curve> = TRACKS
             .iter()
             .map(|track| Curve::Sweep {
                 label: (*track).to_string(),
                 metric,
-                points: LEVELS
-                    .iter()
-                    .map(|&l| (l, pretension::name(track, l)))
-                    .filter(|(_, name)| runs.iter().any(|r| &r.name == name))
-                    .collect(),
+                points: points(track),
                 scale,
             })
             .collect();
         if levels {
             curves.extend(limits());
         }
+        curves.push(Curve::Failed {
+            label: "failed (stopped)".into(),
+            points: TRACKS.iter().flat_map(|t| points(t)).collect(),
+        });
         PanelSpec {
             title: String::new(),
             axes: ("least pre-tension torque tau_pre_min [N m]", axis),
@@ -103,7 +115,7 @@ pub fn pretension(runs: &[RunSpec], _facts: &mut dyn Facts) -> Result<Vec<Figure
         caption: "Peak cable tension, max coarse error and max nozzle error against the \
                   Controller's tau_pre_min (the plant's start pre-tension alike) on each track \
                   at 0.5 m/s with the realistic instruments and drives, wind, misalignment and \
-                  deflection. A failed run has no point."
+                  deflection. The runs that failed (stopped early) are the dots above the lines."
             .into(),
         panels: vec![
             panel(

@@ -85,7 +85,7 @@ fn the_sensor_sweep_varies_one_factor_at_a_time_around_the_defaults() {
     // The run at the defaults and every grid point but the default's.
     let points: usize = FACTORS.iter().map(|f| f.grid.len() - 1).sum();
     assert_eq!(runs.len(), 1 + points);
-    assert_eq!(points, 47);
+    assert_eq!(points, 52);
     let defaults = &runs[0];
     assert_eq!(defaults.name, "defaults");
     // The dual-stage group's full story at 0.5 m/s: the same track, disturbances and set-up.
@@ -120,7 +120,7 @@ fn the_sensor_sweep_varies_one_factor_at_a_time_around_the_defaults() {
         assert_eq!(r.stop, defaults.stop);
     }
     let noise = FACTORS[0].points(runs.iter());
-    assert_eq!(noise.len(), 9);
+    assert_eq!(noise.len(), 10);
     assert_eq!(noise[3], (50.0, "defaults".to_string()));
     assert_eq!(noise[0], (5.0, "tracker noise 5 um".to_string()));
     let torque = FACTORS
@@ -218,21 +218,18 @@ fn a_sweep_report_states_the_weakest_specification_and_draws_its_figures() {
     // 200 * 2.5^(1/3) = 271 um; 1 mm first fails at 1000 um (1.2 mm).
     assert!(
         text.contains(
-            "| tracker noise (um) | 5, 10, 20, 50, 100, 200, 500, 1000, 2000 | 50 um: 0.250 mm \
-             | 200 um (0.400 mm) | 500 um: 0.700 mm | 271 um | 500 um (0.700 mm) |"
+            "| tracker noise (um) | 5, 10, 20, 50, 70, 100, 200, 500, 1000, 2000 | 50 um: 0.250 \
+             mm | 200 um (0.400 mm) | 500 um: 0.700 mm | 271 um | 500 um (0.700 mm) |"
         ),
         "{text}"
     );
-    // Strongest first: 15 kN m down to 10 kN m hold, 9 kN m failed.
+    // Strongest first: 15 kN m down to 10 kN m hold, 9 kN m failed, 8 kN m holds again.
+    let torque = "| motor torque limit (kN m) | 15, 13, 12, 11, 10, 9, 8, 7 | 12 kN m: 0.250 mm \
+                  | 10 kN m (0.250 mm); holds again at 8 kN m (0.250 mm) | 9 kN m: FAILED | - \
+                  | 10 kN m (0.250 mm); holds again at 8 kN m (0.250 mm) |";
+    assert!(text.contains(torque), "{text}");
     assert!(
-        text.contains(
-            "| motor torque limit (kN m) | 15, 13, 12, 11.5, 11, 10.5, 10, 9 | 12 kN m: 0.250 mm \
-             | 10 kN m (0.250 mm) | 9 kN m: FAILED | - | 10 kN m (0.250 mm) |"
-        ),
-        "{text}"
-    );
-    assert!(
-        text.contains("| encoder counts (counts/rev) | 1048576, 65536, 16384, 8192, 4096"),
+        text.contains("| encoder counts (counts/rev) | 1048576, 65536, 8192, 4096, 1024, 512"),
         "{text}"
     );
     assert!(
