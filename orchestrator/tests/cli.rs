@@ -136,7 +136,8 @@ fn bad_input_exits_2_with_one_line_naming_file_and_element() {
         ),
         (
             vec!["campaign", "hurricane", "--out", "result"],
-            "campaign hurricane: unknown campaign; known: quick, thesis".into(),
+            "campaign hurricane: unknown campaign; known: quick, thesis, sensors, pretension"
+                .into(),
         ),
     ];
     for (args, want) in cases {

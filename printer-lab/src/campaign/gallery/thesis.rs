@@ -237,7 +237,7 @@ pub fn thesis(runs: &[RunSpec], facts: &mut dyn Facts) -> Result<Vec<Figure>, Ca
         (
             "realistic dual-stage",
             "_realistic",
-            "the improved controller, realistic instruments and drives",
+            "realistic instruments and drives",
         ),
     ] {
         for (thesis, track, name) in [
