@@ -102,7 +102,7 @@ pub const FACTORS: [Factor; 8] = [
         unit: ("kN m", 3),
         axis: "drum motor torque limit [kN m]",
         targets: &[("Coarse", "motor_tau_max"), ("Controller", "tau_max")],
-        grid: &[7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 15.0],
+        grid: &[5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 15.0],
         log: false,
         weaker_up: false,
     },

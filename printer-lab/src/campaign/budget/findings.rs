@@ -170,7 +170,7 @@ pub fn findings(results: &[RunResult]) -> String {
         MARGIN * 1e3
     );
     for (metric, what) in [
-        (Metric::NozzleMax, "the whole run".to_string()),
+        (Metric::NozzleMax, "over the whole run".to_string()),
         (
             Metric::NozzleSettled,
             format!("from t = {START} s on (past the start-up)"),
@@ -178,7 +178,7 @@ pub fn findings(results: &[RunResult]) -> String {
     ] {
         let _ = write!(
             s,
-            "\n### Max nozzle error over {what}\n\n| factor | grid, strongest first | at the \
+            "\n### Max nozzle error {what}\n\n| factor | grid, strongest first | at the \
              default | weakest within 0.5 mm | next weaker | 0.5 mm crossed at | weakest \
              within 1 mm |\n|---|---|---|---|---|---|---|\n"
         );

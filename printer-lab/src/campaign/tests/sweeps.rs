@@ -85,7 +85,7 @@ fn the_sensor_sweep_varies_one_factor_at_a_time_around_the_defaults() {
     // The run at the defaults and every grid point but the default's.
     let points: usize = FACTORS.iter().map(|f| f.grid.len() - 1).sum();
     assert_eq!(runs.len(), 1 + points);
-    assert_eq!(points, 52);
+    assert_eq!(points, 54);
     let defaults = &runs[0];
     assert_eq!(defaults.name, "defaults");
     // The dual-stage group's full story at 0.5 m/s: the same track, disturbances and set-up.
@@ -224,9 +224,9 @@ fn a_sweep_report_states_the_weakest_specification_and_draws_its_figures() {
         "{text}"
     );
     // Strongest first: 15 kN m down to 10 kN m hold, 9 kN m failed, 8 kN m holds again.
-    let torque = "| motor torque limit (kN m) | 15, 13, 12, 11, 10, 9, 8, 7 | 12 kN m: 0.250 mm \
-                  | 10 kN m (0.250 mm); holds again at 8 kN m (0.250 mm) | 9 kN m: FAILED | - \
-                  | 10 kN m (0.250 mm); holds again at 8 kN m (0.250 mm) |";
+    let torque = "| motor torque limit (kN m) | 15, 13, 12, 11, 10, 9, 8, 7, 6, 5 | 12 kN m: 0.250 \
+                  mm | 10 kN m (0.250 mm); holds again at 8 kN m (0.250 mm) | 9 kN m: FAILED | \
+                  - | 10 kN m (0.250 mm); holds again at 8 kN m (0.250 mm) |";
     assert!(text.contains(torque), "{text}");
     assert!(
         text.contains("| encoder counts (counts/rev) | 1048576, 65536, 8192, 4096, 1024, 512"),
