@@ -224,7 +224,8 @@ fn a_sweep_report_states_the_weakest_specification_and_draws_its_figures() {
         "{text}"
     );
     // Strongest first: 15 kN m down to 10 kN m hold, 9 kN m failed, 8 kN m holds again.
-    let torque = "| motor torque limit (kN m) | 15, 13, 12, 11, 10, 9, 8, 7, 6, 5 | 12 kN m: 0.250 \
+    let torque =
+        "| motor torque limit (kN m) | 15, 13, 12, 11, 10, 9, 8, 7, 6, 5 | 12 kN m: 0.250 \
                   mm | 10 kN m (0.250 mm); holds again at 8 kN m (0.250 mm) | 9 kN m: FAILED | \
                   - | 10 kN m (0.250 mm); holds again at 8 kN m (0.250 mm) |";
     assert!(text.contains(torque), "{text}");
