@@ -204,6 +204,7 @@ fn draw_panel(area: &DrawingArea<BitMapBackend, Shift>, panel: &Panel) -> io::Re
         x,
         y,
         corner: legend_corner(&marks, x, y, plot),
+        width: plot.0,
     };
     let log = scale::LogAxis::new;
     match panel.log_axes {
@@ -222,6 +223,8 @@ struct Axes<'a, 'm> {
     x: (f64, f64),
     y: (f64, f64),
     corner: SeriesLabelPosition,
+    /// Width of the plotting area (px).
+    width: u32,
 }
 
 impl Axes<'_, '_> {
@@ -247,6 +250,7 @@ impl Axes<'_, '_> {
             x,
             y,
             corner,
+            width,
         } = self;
         let mut chart = ChartBuilder::on(area)
             .margin(MARGIN)
@@ -274,7 +278,10 @@ impl Axes<'_, '_> {
                 curves += 1;
                 COLOURS[(curves - 1) % COLOURS.len()]
             };
-            let line = colour.stroke_width(2);
+            // A line with more points than the panel has pixels across is drawn one pixel wide:
+            // a wider stroke's joins at its sharp turns overshoot the data, past the axes.
+            let dense = matches!(*mark, Mark::Line { x, .. } if x.len() > width as usize);
+            let line = colour.stroke_width(if dense { 1 } else { 2 });
             let (label, drawn) = match *mark {
                 Mark::Line { label, x, y } => (
                     label,
