@@ -239,10 +239,10 @@ mod tests {
     fn a_component_of_no_workspace_fmu_is_refused_by_name() {
         let (ws, mut ssd) = committed();
         let elements = ssd.system.elements.as_mut().expect("components");
-        elements.components[1].source = "resources/Sensors.fmu".into();
+        elements.components[1].source = "resources/Extruder.fmu".into();
         let e = format!("{:#}", complete(&ws, ssd).expect_err("no such FMU"));
         assert!(
-            e.contains("printer.ssd") && e.contains("component Fine") && e.contains("Sensors"),
+            e.contains("printer.ssd") && e.contains("component Fine") && e.contains("Extruder"),
             "{e}"
         );
     }
