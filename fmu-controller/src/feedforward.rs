@@ -8,10 +8,12 @@
 //! tau_ff = (L-hat^T R^-1)^+ (M_p q1ref'' + K(q1ref, q2) - f) + M_m q2ref'' + C q2ref'
 //! ```
 //!
+//! with f = 0: no instrument measures the wind (the README's finding: its term is worth a
+//! hundredth of the nozzle error budget), and the feedback rejects it.
+//!
 //! - (L-hat^T R^-1)^+ = r_m L-hat (L-hat^T L-hat)^-1 is the pseudo-inverse of the 2x4 map
 //!   (the system is under-actuated, 5-5); its null space is the pre-tension's
 //!   ([`crate::pretension`]), so the two terms do not interfere.
-//! - f is the measured wind force (inputs `F_wind_x`, `F_wind_y`; 0 when not connected).
 //! - q2ref' and q2ref'' are the drum motions that keep every cable's length equal to its span
 //!   while the unit follows the reference level: r_m phi_i' = -d span_i / dt.
 //! - The stiffness term. The thesis leaves K undefined beyond "the non-linear stiffness term,
@@ -71,7 +73,7 @@ use crate::trajectory::Sample;
 /// Default of `ff_lookahead` \[s\]: one communication step (see the module doc).
 pub const FF_LOOKAHEAD: f64 = 0.005;
 /// Default of `ff_stiffness_gain` (see the module doc).
-pub const FF_STIFFNESS_GAIN: f64 = 0.25;
+pub const FF_STIFFNESS_GAIN: f64 = 0.1;
 /// Default of `ff_yaw_filter` \[s\] (see the module doc).
 pub const FF_YAW_FILTER: f64 = 1.0;
 
@@ -130,15 +132,27 @@ pub fn cable_force(
     l * h
 }
 
-/// tau_ff of (5-76) [N m] for the reference `sample`, measured wind force `wind` \[N\], and the
-/// stiffness term K evaluated at the reference `ahead` with drum angles `phi` \[rad\] (the
-/// caller predicts both to the same instant inside the hold interval, see the module doc),
-/// with the unit turned by `rotation` (its slow yaw, see the module doc).
+/// The stiffness term's gain at the reference `sample` for the gain `gain` at the origin: the
+/// term feeds the drum angles back with the cables' axial stiffness EA / l, which the
+/// shortest cable sets, so the gain shrinks with that cable's span to keep the loop's gain
+/// what it is at the origin (all cables l_0 long).
+pub fn stiffness_gain(nominal: &Nominal, sample: &Sample, gain: f64) -> f64 {
+    let p = nominal.reference_pose(sample.pos.x, sample.pos.y);
+    let shortest = (0..4)
+        .map(|i| (p + nominal.c0[i] - nominal.anchors[i]).norm())
+        .fold(f64::INFINITY, f64::min);
+    gain * (shortest / nominal.l_0).min(1.0)
+}
+
+/// tau_ff of (5-76) [N m] for the reference `sample`, and the stiffness term K evaluated at
+/// the reference `ahead` with drum angles `phi` \[rad\] (the caller predicts both to the
+/// same instant inside the hold interval, see the module doc), with the unit turned by
+/// `rotation` (its slow yaw, see the module doc); `gain` is the term's gain at the origin
+/// ([`stiffness_gain`]).
 pub fn feed_forward(
     nominal: &Nominal,
     (sample, ahead): (&Sample, &Sample),
     (phi, gain): (&[f64; 4], f64),
-    wind: &Vector2<f64>,
     rotation: &Matrix3<f64>,
 ) -> Result<Vector4<f64>, FeedForwardError> {
     let p = nominal.reference_pose(sample.pos.x, sample.pos.y);
@@ -148,8 +162,9 @@ pub fn feed_forward(
         y: sample.pos.y,
     };
     let gram_inv = (l * l.transpose()).try_inverse().ok_or(singular)?;
-    let needed = sample.acc * nominal.m_a - wind;
+    let needed = sample.acc * nominal.m_a;
     let stiffness = needed - cable_force(nominal, ahead, phi, rotation);
+    let gain = stiffness_gain(nominal, sample, gain);
     let tension = l.transpose() * (gram_inv * (needed + stiffness * gain));
     let (rate, accel) = drum_reference(nominal, sample);
     Ok(tension * nominal.r_m + accel * nominal.i_m + rate * nominal.f_m)
@@ -188,37 +203,44 @@ mod tests {
         let s = at(1.5, -2.0, Vector2::zeros(), Vector2::zeros());
         let phi = holding_angles(&n, 1.5, -2.0, Vector2::zeros());
         assert!(cable_force(&n, &s, &phi, &Matrix3::identity()).norm() < 1e-6);
-        let tau = feed_forward(
-            &n,
-            (&s, &s),
-            (&phi, 1.0),
-            &Vector2::zeros(),
-            &Matrix3::identity(),
-        )
-        .unwrap();
+        let tau = feed_forward(&n, (&s, &s), (&phi, 1.0), &Matrix3::identity()).unwrap();
         assert!(tau.amax() < 1e-6, "{tau}");
     }
 
     #[test]
-    fn acceleration_and_wind_become_net_cable_force() {
+    fn acceleration_becomes_net_cable_force() {
         let n = Nominal::default();
         let s = at(0.5, 1.0, Vector2::zeros(), Vector2::new(0.4, -0.2));
-        let wind = Vector2::new(30.0, 50.0);
-        let needed = s.acc * n.m_a - wind;
+        let needed = s.acc * n.m_a;
         let (_, accel) = drum_reference(&n, &s);
         let l = n.l_hat_t(&n.reference_pose(0.5, 1.0), &Matrix3::identity());
         let net = |phi: &[f64; 4]| {
-            let tau = feed_forward(&n, (&s, &s), (phi, 1.0), &wind, &Matrix3::identity()).unwrap();
+            let tau = feed_forward(&n, (&s, &s), (phi, 1.0), &Matrix3::identity()).unwrap();
             l * (tau - accel * n.i_m) / n.r_m
         };
-        // Cables already holding it: the command is the force M_p a - f itself, and with the
-        // wind the unit accelerates as the reference does.
+        // Cables already holding it: the command is the force M_p a itself.
         let holding = net(&holding_angles(&n, 0.5, 1.0, needed));
-        assert!((holding + wind - s.acc * n.m_a).norm() < 1e-6, "{holding}");
-        // Drums still at the bare pre-tension: the missing force is added once more, which
-        // turns the drums until the cables hold it.
+        assert!((holding - s.acc * n.m_a).norm() < 1e-6, "{holding}");
+        // Drums still at the bare pre-tension: the missing force is added once more, times the
+        // stiffness term's gain there, which turns the drums until the cables hold it.
         let missing = net(&holding_angles(&n, 0.5, 1.0, Vector2::zeros()));
-        assert!((missing - needed * 2.0).norm() < 1e-6, "{missing}");
+        let g = stiffness_gain(&n, &s, 1.0);
+        assert!((missing - needed * (1.0 + g)).norm() < 1e-6, "{missing}");
+    }
+
+    #[test]
+    fn the_stiffness_gain_falls_with_the_shortest_cable() {
+        let n = Nominal::default();
+        let origin = at(0.0, 0.0, Vector2::zeros(), Vector2::zeros());
+        assert!((stiffness_gain(&n, &origin, 0.1) - 0.1).abs() < 1e-12);
+        // Near the corner (4.2, -3.0) the cable to anchor 4 at (6.823, -4.549) spans about
+        // 1.85 m from its split point: a quarter of the gain.
+        let corner = at(4.2, -3.0, Vector2::zeros(), Vector2::zeros());
+        let g = stiffness_gain(&n, &corner, 0.1);
+        let p = n.reference_pose(4.2, -3.0);
+        let shortest = (p + n.c0[3] - n.anchors[3]).norm();
+        assert!((g - 0.1 * shortest / n.l_0).abs() < 1e-12);
+        assert!(g < 0.03 && g > 0.02, "{g}");
     }
 
     #[test]

@@ -6,6 +6,7 @@
 //! body (whose mass matrix would be singular).
 
 use fmi_export::Variables;
+use printer_physics::actuator::{Drive, LEG_MOTOR};
 use printer_physics::nominal::{FineDesign, Leg, Plate, FINE};
 use printer_physics::platform::Geometry;
 use printer_physics::platform_dynamics::Plant;
@@ -15,6 +16,7 @@ use serde::{Deserialize, Serialize};
 use crate::vars::GeometryParams;
 
 /// Every parameter of the fine plant. Units: m, rad, kg, kg m^2, N s/m, m/s^2, s.
+#[rustfmt::skip::attributes(fmi)]
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize, Variables)]
 #[fmi(parameter)]
 pub struct Params {
@@ -27,27 +29,13 @@ pub struct Params {
     #[fmi(name = "m_B", unit = "kg", description = "plate mass")]
     pub m_b: f64,
     /// Plate principal inertias about its X_B, Y_B, Z_B axes, 1 kg m^2 each (Table 4-6).
-    #[fmi(
-        names = ["I_Bx", "I_By", "I_Bz"],
-        unit = "kg.m2",
-        descriptions = [
-            "plate inertia about X_B",
-            "plate inertia about Y_B",
-            "plate inertia about Z_B",
-        ]
-    )]
+    #[fmi(names = ["I_Bx", "I_By", "I_Bz"], unit = "kg.m2", descriptions = ["plate inertia about X_B", "plate inertia about Y_B", "plate inertia about Z_B"])]
     pub i_b: [f64; 3],
     /// Mass of a leg's fixed part m_1, 0.7 kg (Table 4-4).
-    #[fmi(
-        unit = "kg",
-        description = "mass of a leg's fixed part, at l_1/2 from the base point"
-    )]
+    #[fmi(unit = "kg", description = "mass of a leg's fixed part, at l_1/2 from the base point")]
     pub m_1: f64,
     /// Mass of a leg's moving part m_2, 0.3 kg.
-    #[fmi(
-        unit = "kg",
-        description = "mass of a leg's moving part, at l_2/2 from the plate point"
-    )]
+    #[fmi(unit = "kg", description = "mass of a leg's moving part, at l_2/2 from the plate point")]
     pub m_2: f64,
     /// Length of the fixed part l_1, 0.3 m; its mass sits at l_1/2 from A_i.
     #[fmi(unit = "m", description = "length of a leg's fixed part")]
@@ -56,10 +44,7 @@ pub struct Params {
     #[fmi(unit = "m", description = "length of a leg's moving part")]
     pub l_2: f64,
     /// Leg damping f_p on the leg's length rate, 50 N s/m.
-    #[fmi(
-        unit = "N.s/m",
-        description = "leg damping on the leg's extension rate"
-    )]
+    #[fmi(unit = "N.s/m", description = "leg damping on the leg's extension rate")]
     pub f_p: f64,
     /// Gravity, 9.81 m/s^2.
     #[fmi(unit = "m/s2", description = "gravity")]
@@ -73,6 +58,12 @@ pub struct Params {
     /// Longest internal integration step, s.
     #[fmi(unit = "s", description = "longest internal RK4 step")]
     pub max_substep: f64,
+    /// Largest force a leg's motor delivers (N); 1e30 for none.
+    #[fmi(unit = "N", description = "leg force limit (the leg motor's peak force; fmu-fine/README.md names the class)")]
+    pub leg_f_max: f64,
+    /// Time constant of a leg force's lag behind its command (s); 0 for none.
+    #[fmi(unit = "s", description = "leg motor current-loop lag: delivered force follows the command as a first-order lag")]
+    pub leg_time_constant: f64,
 }
 
 impl Default for Params {
@@ -91,6 +82,8 @@ impl Default for Params {
             leg_length_min: 0.2,
             leg_length_max: 0.6,
             max_substep: DEFAULT_SUBSTEP,
+            leg_f_max: LEG_MOTOR.max,
+            leg_time_constant: LEG_MOTOR.time_constant,
         }
     }
 }
@@ -143,6 +136,15 @@ impl Params {
         }
     }
 
+    /// The legs' drives: lag and force limit, no slew-rate limit of their own.
+    pub fn leg_drive(&self) -> Drive {
+        Drive {
+            max: self.leg_f_max,
+            rate_max: f64::INFINITY,
+            time_constant: self.leg_time_constant,
+        }
+    }
+
     /// The inertial data the energies need.
     pub fn masses(&self) -> Masses {
         self.design().masses()
@@ -171,6 +173,7 @@ impl Params {
             ("l_2", self.l_2),
             ("leg_length_min", self.leg_length_min),
             ("max_substep", self.max_substep),
+            ("leg_f_max", self.leg_f_max),
         ];
         for (name, value) in positive {
             require(
@@ -179,7 +182,12 @@ impl Params {
                 "must be positive and finite",
             )?;
         }
-        let non_negative = [("h_B", geometry.h_b), ("f_p", self.f_p), ("g", self.g)];
+        let non_negative = [
+            ("h_B", geometry.h_b),
+            ("f_p", self.f_p),
+            ("g", self.g),
+            ("leg_time_constant", self.leg_time_constant),
+        ];
         for (name, value) in non_negative {
             require(
                 value.is_finite() && value >= 0.0,
