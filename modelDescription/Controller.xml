@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{d2a6f860-3767-5406-2716-89f1fb805c51}" description="Controller of the dual-stage 3D concrete printer: reference tracks, pre-tension, H-infinity, feed-forward and PI for the cable-driven coarse stage, task-space PI for the Stewart-Gough fine stage, an estimator of the plant from its instruments" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Controller" guid="{ccd227be-a283-ad84-27db-c0f0ba465745}" description="Controller of the dual-stage 3D concrete printer: reference tracks, pre-tension, H-infinity, feed-forward and PI for the cable-driven coarse stage, task-space PI for the Stewart-Gough fine stage, an estimator of the plant from its instruments" version="0.1.0" generationTool="fmi-export 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Controller" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -239,142 +239,148 @@
     <ScalarVariable name="anchor_dy_hat_4" valueReference="62" description="identified offset y of anchor 4 from its nominal position (0 unless identify_anchors)" causality="output" variability="continuous">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="trajectory" valueReference="63" description="reference track (4-6): spiral, circle, square or full_story" causality="parameter" variability="fixed">
+    <ScalarVariable name="printing" valueReference="63" description="the reference moves along the track (from start_delay to start_delay + track_duration): the extruder's command; the nozzle error that counts is the one while printing" causality="output" variability="discrete">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="trajectory" valueReference="64" description="reference track (4-6): spiral, circle, square or full_story" causality="parameter" variability="fixed">
       <String start="spiral"/>
     </ScalarVariable>
-    <ScalarVariable name="speed" valueReference="64" description="printing speed along the track" causality="parameter" variability="fixed">
+    <ScalarVariable name="speed" valueReference="65" description="printing speed along the track" causality="parameter" variability="fixed">
       <Real unit="m/s" min="0.05" max="0.5" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="hinf_design" valueReference="65" description="H-infinity controller (with enable_hinf): nominal (resources/hinf.json, thesis 5-4-9), robust (resources/hinf_robust.json, 5-4-10), or a .json controller file of your own (absolute, or relative to the resources folder; format in fmu-controller/src/hinf)" causality="parameter" variability="fixed">
+    <ScalarVariable name="start_delay" valueReference="66" description="time the reference rests at the track's start before it moves; the output printing (the extruder) is off meanwhile" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" max="3600.0" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="hinf_design" valueReference="67" description="H-infinity controller (with enable_hinf): nominal (resources/hinf.json, thesis 5-4-9), robust (resources/hinf_robust.json, 5-4-10), or a .json controller file of your own (absolute, or relative to the resources folder; format in fmu-controller/src/hinf)" causality="parameter" variability="fixed">
       <String start="nominal"/>
     </ScalarVariable>
-    <ScalarVariable name="enable_hinf" valueReference="66" description="H-infinity term (the controller hinf_design names)" causality="parameter" variability="fixed">
+    <ScalarVariable name="enable_hinf" valueReference="68" description="H-infinity term (the controller hinf_design names)" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="enable_ff" valueReference="67" description="feed-forward term (5-76)" causality="parameter" variability="fixed">
+    <ScalarVariable name="enable_ff" valueReference="69" description="feed-forward term (5-76)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="enable_pi" valueReference="68" description="coarse PI term (5-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="enable_pi" valueReference="70" description="coarse PI term (5-1)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="enable_fine" valueReference="69" description="fine-stage PI (7-2); off: zero leg forces" causality="parameter" variability="fixed">
+    <ScalarVariable name="enable_fine" valueReference="71" description="fine-stage PI (7-2); off: zero leg forces" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="enable_fine_ff" valueReference="70" description="fine-stage feed-forward of the plate's weight and acceleration (with enable_fine)" causality="parameter" variability="fixed">
+    <ScalarVariable name="enable_fine_ff" valueReference="72" description="fine-stage feed-forward of the plate's weight and acceleration (with enable_fine)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_A" valueReference="71" description="coarse K_P (6-1) [N m per m of error]" causality="parameter" variability="fixed">
+    <ScalarVariable name="kp_A" valueReference="73" description="coarse K_P (6-1) [N m per m of error]" causality="parameter" variability="fixed">
       <Real unit="N" start="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_A" valueReference="72" description="coarse K_I (6-1) [N m per m s of error]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_A" valueReference="74" description="coarse K_I (6-1) [N m per m s of error]" causality="parameter" variability="fixed">
       <Real unit="1" start="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="integral_max_A" valueReference="73" description="anti-windup bound of |K_I int e| per axis" causality="parameter" variability="fixed">
+    <ScalarVariable name="integral_max_A" valueReference="75" description="anti-windup bound of |K_I int e| per axis" causality="parameter" variability="fixed">
       <Real unit="N.m" start="1000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_pre_min" valueReference="74" description="least drum torque of the pre-tension (20 kN of tension)" causality="parameter" variability="fixed">
-      <Real unit="N.m" start="2000.0"/>
+    <ScalarVariable name="tau_pre_min" valueReference="76" description="least drum torque of the pre-tension (4-3)-(4-9), the floor every cable's torque stays above" causality="parameter" variability="fixed">
+      <Real unit="N.m" start="1250.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_min" valueReference="75" description="lower limit of every torque command (no pushing cables)" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_min" valueReference="77" description="lower limit of every torque command (no pushing cables)" causality="parameter" variability="fixed">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_max" valueReference="76" description="upper limit of every torque command" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_max" valueReference="78" description="upper limit of every torque command" causality="parameter" variability="fixed">
       <Real unit="N.m" start="12000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ff_lookahead" valueReference="77" description="feed-forward stiffness term at the drum angles predicted this far ahead (0: literal 5-76)" causality="parameter" variability="fixed">
+    <ScalarVariable name="ff_lookahead" valueReference="79" description="feed-forward stiffness term at the drum angles predicted this far ahead (0: literal 5-76)" causality="parameter" variability="fixed">
       <Real unit="s" start="0.005"/>
     </ScalarVariable>
-    <ScalarVariable name="ff_stiffness_gain" valueReference="78" description="gain of the feed-forward's stiffness term (5-76), 0..1 (0: reference drum angles)" causality="parameter" variability="fixed">
+    <ScalarVariable name="ff_stiffness_gain" valueReference="80" description="gain of the feed-forward's stiffness term (5-76), 0..1 (0: reference drum angles)" causality="parameter" variability="fixed">
       <Real unit="1" min="0.0" max="1.0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_B_x" valueReference="79" description="fine K_P for x (8-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kp_B_x" valueReference="81" description="fine K_P for x (8-1)" causality="parameter" variability="fixed">
       <Real unit="N/m" start="3500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_B_y" valueReference="80" description="fine K_P for y (8-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kp_B_y" valueReference="82" description="fine K_P for y (8-1)" causality="parameter" variability="fixed">
       <Real unit="N/m" start="3500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_B_z" valueReference="81" description="fine K_P for z (8-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kp_B_z" valueReference="83" description="fine K_P for z (8-1)" causality="parameter" variability="fixed">
       <Real unit="N/m" start="2500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_B_alpha" valueReference="82" description="fine K_P for alpha (8-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kp_B_alpha" valueReference="84" description="fine K_P for alpha (8-1)" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" start="2500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_B_beta" valueReference="83" description="fine K_P for beta (8-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kp_B_beta" valueReference="85" description="fine K_P for beta (8-1)" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" start="2500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kp_B_zeta" valueReference="84" description="fine K_P for zeta (8-1)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kp_B_zeta" valueReference="86" description="fine K_P for zeta (8-1)" causality="parameter" variability="fixed">
       <Real unit="N.m/rad" start="1500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_B_x" valueReference="85" description="fine K_I for x (8-1) [N per m s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_B_x" valueReference="87" description="fine K_I for x (8-1) [N per m s]" causality="parameter" variability="fixed">
       <Real unit="1" start="2500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_B_y" valueReference="86" description="fine K_I for y (8-1) [N per m s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_B_y" valueReference="88" description="fine K_I for y (8-1) [N per m s]" causality="parameter" variability="fixed">
       <Real unit="1" start="2500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_B_z" valueReference="87" description="fine K_I for z (8-1) [N per m s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_B_z" valueReference="89" description="fine K_I for z (8-1) [N per m s]" causality="parameter" variability="fixed">
       <Real unit="1" start="1500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_B_alpha" valueReference="88" description="fine K_I for alpha (8-1) [N m per rad s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_B_alpha" valueReference="90" description="fine K_I for alpha (8-1) [N m per rad s]" causality="parameter" variability="fixed">
       <Real unit="1" start="1500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_B_beta" valueReference="89" description="fine K_I for beta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_B_beta" valueReference="91" description="fine K_I for beta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
       <Real unit="1" start="1500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ki_B_zeta" valueReference="90" description="fine K_I for zeta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ki_B_zeta" valueReference="92" description="fine K_I for zeta (8-1) [N m per rad s]" causality="parameter" variability="fixed">
       <Real unit="1" start="1500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_B_x" valueReference="91" description="fine K_D for x (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kd_B_x" valueReference="93" description="fine K_D for x (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_B_y" valueReference="92" description="fine K_D for y (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kd_B_y" valueReference="94" description="fine K_D for y (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_B_z" valueReference="93" description="fine K_D for z (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kd_B_z" valueReference="95" description="fine K_D for z (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="100.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_B_alpha" valueReference="94" description="fine K_D for alpha (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kd_B_alpha" valueReference="96" description="fine K_D for alpha (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="300.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_B_beta" valueReference="95" description="fine K_D for beta (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kd_B_beta" valueReference="97" description="fine K_D for beta (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="300.0"/>
     </ScalarVariable>
-    <ScalarVariable name="kd_B_zeta" valueReference="96" description="fine K_D for zeta (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="kd_B_zeta" valueReference="98" description="fine K_D for zeta (0: the thesis's PI 7-2)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" start="150.0"/>
     </ScalarVariable>
-    <ScalarVariable name="m_ff_B" valueReference="97" description="mass of the fine feed-forward: the plate and the legs' moving parts" causality="parameter" variability="fixed">
+    <ScalarVariable name="m_ff_B" valueReference="99" description="mass of the fine feed-forward: the plate and the legs' moving parts" causality="parameter" variability="fixed">
       <Real unit="kg" start="5.8"/>
     </ScalarVariable>
-    <ScalarVariable name="integral_max_B" valueReference="98" description="anti-windup bound of |K_I int e| per plate coordinate [N or N m]" causality="parameter" variability="fixed">
+    <ScalarVariable name="integral_max_B" valueReference="100" description="anti-windup bound of |K_I int e| per plate coordinate [N or N m]" causality="parameter" variability="fixed">
       <Real unit="1" start="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="z_B_ref" valueReference="99" description="nozzle height the fine stage holds (plate B centre)" causality="parameter" variability="fixed">
+    <ScalarVariable name="z_B_ref" valueReference="101" description="nozzle height the fine stage holds (plate B centre)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.56"/>
     </ScalarVariable>
-    <ScalarVariable name="f_p_ff_B" valueReference="100" description="leg damping whose pull by the base's motion the fine feed-forward cancels (0: none; 50, the plant's f_p: all of it)" causality="parameter" variability="fixed">
+    <ScalarVariable name="f_p_ff_B" valueReference="102" description="leg damping whose pull by the base's motion the fine feed-forward cancels (0: none; 50, the plant's f_p: all of it)" causality="parameter" variability="fixed">
       <Real unit="N.s/m" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fine_ff_dynamics" valueReference="101" description="fine feed-forward (with enable_fine_ff) from the fine plant's inverse dynamics (3-65) along the reference (false: m_ff_B (a_ref, g) of the plate's weight and acceleration)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fine_ff_dynamics" valueReference="103" description="fine feed-forward (with enable_fine_ff) from the fine plant's inverse dynamics (3-65) along the reference (false: m_ff_B (a_ref, g) of the plate's weight and acceleration)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="identify_anchors" valueReference="102" description="identify the anchor positions online from the drums (their torques and angles) and the measured pose, and run pre-tension, feed-forward and PI on the identified geometry (false: the nominal anchors, as the thesis's controller)" causality="parameter" variability="fixed">
+    <ScalarVariable name="identify_anchors" valueReference="104" description="identify the anchor positions online from the drums (their torques and angles) and the measured pose, and run pre-tension, feed-forward and PI on the identified geometry (false: the nominal anchors, as the thesis's controller)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="anchor_prior_sd" valueReference="103" description="standard deviation per axis of the anchors' misalignment the identification starts from (the set-up's tolerance)" causality="parameter" variability="fixed">
+    <ScalarVariable name="anchor_prior_sd" valueReference="105" description="standard deviation per axis of the anchors' misalignment the identification starts from (the set-up's tolerance)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="ff_yaw_filter" valueReference="104" description="feed-forward stiffness term spans the cables at the unit's measured yaw low-pass filtered with this time constant (0: at a level unit, as 5-76)" causality="parameter" variability="fixed">
+    <ScalarVariable name="ff_yaw_filter" valueReference="106" description="feed-forward stiffness term spans the cables at the unit's measured yaw low-pass filtered with this time constant (0: at a level unit, as 5-76)" causality="parameter" variability="fixed">
       <Real unit="s" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="estimator_bandwidth_A" valueReference="105" description="bandwidth of the filters that estimate the unit's pose and rates from its tracker" causality="parameter" variability="fixed">
+    <ScalarVariable name="estimator_bandwidth_A" valueReference="107" description="bandwidth of the filters that estimate the unit's pose and rates from its tracker" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="60.0"/>
     </ScalarVariable>
-    <ScalarVariable name="estimator_bandwidth_B" valueReference="106" description="bandwidth of the filters that estimate the plate's pose and rates from its tracker" causality="parameter" variability="fixed">
+    <ScalarVariable name="estimator_bandwidth_B" valueReference="108" description="bandwidth of the filters that estimate the plate's pose and rates from its tracker" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="estimator_bandwidth_drum" valueReference="107" description="bandwidth of the filters that estimate the drum angles and rates from the encoders" causality="parameter" variability="fixed">
+    <ScalarVariable name="estimator_bandwidth_drum" valueReference="109" description="bandwidth of the filters that estimate the drum angles and rates from the encoders" causality="parameter" variability="fixed">
       <Real unit="rad/s" start="120.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track_duration" valueReference="108" description="duration of the reference track at the set speed" causality="calculatedParameter" variability="fixed">
+    <ScalarVariable name="track_duration" valueReference="110" description="duration of the reference track at the set speed" causality="calculatedParameter" variability="fixed">
       <Real unit="s"/>
     </ScalarVariable>
   </ModelVariables>
@@ -418,6 +424,7 @@
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="26"/>
@@ -458,7 +465,8 @@
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
-      <Unknown index="109"/>
+      <Unknown index="64"/>
+      <Unknown index="111"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -4,15 +4,18 @@
 //! and misalignment each differ between the set-ups). The printer system in-process, each
 //! track from its start to a second after its end.
 //!
-//! Judged, as the campaigns judge it, from the end of the start-up on: a misaligned set-up
-//! starts with the controller's pre-tension off the plant's balance, and the first second's
-//! transient, which a printer waits out before it prints, takes the nozzle further (within
-//! the 5 mm the requirement accepts).
+//! Judged, as the campaigns judge it, while the Controller's `printing` is on: a misaligned
+//! set-up starts with the controller's pre-tension off the plant's balance, and the
+//! transient it costs passes while the reference still rests at the track's start
+//! (`start_delay`), before the extruder starts.
 
 mod common;
 
 use common::{Hardware, Printer};
 use fmu_controller::trajectory::{TrackKind, Trajectory};
+
+/// The Controller's default `start_delay` [s], which these runs keep.
+const START_DELAY: f64 = 1.0;
 
 /// One set of seeds: the wind's, the instruments' and the misalignment (anchor_dx_i,
 /// anchor_dy_i) [m].
@@ -39,16 +42,14 @@ const SETUPS: [Setup; 2] = [
     },
 ];
 
-/// The end of the start-up [s].
-const START: f64 = 1.0;
-
 /// Runs every track at `speed` on set-up `k`; asserts the goal and prints each run's figures.
 fn goal(speed: f64, k: usize) {
     let s = &SETUPS[k];
     let mut failed = Vec::new();
     for kind in TrackKind::ALL {
         let track = kind.name();
-        let duration = Trajectory::new(kind, speed).expect("in range").duration() + 1.0;
+        let duration =
+            START_DELAY + Trajectory::new(kind, speed).expect("in range").duration() + 1.0;
         let mut p = Printer::new(Hardware::Realistic)
             .track(track, speed)
             .set("Controller.enable_hinf", true)
@@ -63,19 +64,29 @@ fn goal(speed: f64, k: usize) {
         }
         let run = p.run(duration);
         let (coarse, nozzle) = (run.max_coarse(), run.nozzle_error());
-        let (start_up, printing) = (run.max_from(&nozzle, 0.0), run.max_from(&nozzle, START));
+        let first = run
+            .channel("Controller.printing")
+            .iter()
+            .position(|p| *p != 0.0);
+        let starts = first.map(|i| run.time()[i]);
+        assert!(
+            starts.is_some_and(|t| (t - START_DELAY).abs() < 1e-9),
+            "{starts:?}"
+        );
+        let (start_up, printing) = (run.max_from(&nozzle, 0.0), run.max_printing(&nozzle));
         println!(
             "set-up {k}, {track} at {speed} m/s, {duration:.0} s: coarse max {:.2} mm, \
-             nozzle max {:.3} mm, from {START} s on {:.3} mm",
+             nozzle max {:.3} mm, while printing {:.3} mm",
             coarse * 1e3,
             start_up * 1e3,
             printing * 1e3
         );
         // The coarse stage keeps the unit inside the platform's +-0.1 m compensation range;
-        // the fine stage holds the nozzle within the requirement once the start-up is over.
-        if !(coarse < 0.1 && printing <= 1e-3 && start_up <= 5e-3) {
+        // the fine stage holds the nozzle within the requirement while it prints, and within
+        // twice that while it waits at the start.
+        if !(coarse < 0.1 && printing <= 1e-3 && start_up <= 2e-3) {
             failed.push(format!(
-                "{track}: coarse {coarse} m, nozzle {start_up} m ({printing} m from {START} s)"
+                "{track}: coarse {coarse} m, nozzle {start_up} m ({printing} m while printing)"
             ));
         }
     }

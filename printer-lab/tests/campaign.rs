@@ -51,7 +51,7 @@ fn the_plan_reads_track_durations_and_anchors_from_the_printer_system() {
         ("full_story", 33.0),
     ] {
         for speed in [0.1, 0.3, 0.5] {
-            let d = probe.track_duration(track, speed).unwrap();
+            let d = probe.track_end(track, speed).unwrap();
             let cruise = length / speed;
             assert!(
                 d > 0.97 * cruise && d < 1.03 * cruise + 5.0,
@@ -69,11 +69,11 @@ fn the_plan_reads_track_durations_and_anchors_from_the_printer_system() {
             [6.823, -4.549]
         ]
     );
-    let err = probe.track_duration("spiral", 2.0).unwrap_err();
+    let err = probe.track_end("spiral", 2.0).unwrap_err();
     assert_eq!(err.exit_code(), 1, "{err}");
     assert!(err.to_string().contains("speed"), "{err}");
     let mut nowhere = Probe::new(Path::new("nowhere.ssp"));
-    let err = nowhere.track_duration("spiral", 0.3).unwrap_err();
+    let err = nowhere.track_end("spiral", 0.3).unwrap_err();
     assert_eq!(err.exit_code(), 2, "{err}");
     assert!(
         err.to_string().starts_with("nowhere.ssp: cannot read"),

@@ -61,7 +61,8 @@ pub struct Controller {
     coarse_pi: Pi<2>,
     fine_pi: Pi<6>,
     hinf: Option<Hinf>,
-    start_time: f64,
+    /// When the reference leaves the track's start (the start time plus `start_delay`) \[s\].
+    track_start: f64,
     /// The last two frames of readings.
     frames: Frames,
     /// The plant as estimated from the frames sampled so far.
@@ -123,7 +124,7 @@ impl Controller {
     fn targets(&self) -> Targets<'_> {
         Targets::new(
             &self.reference,
-            self.start_time,
+            self.track_start,
             &self.nominal,
             &self.settings,
         )
@@ -169,7 +170,7 @@ impl Controller {
     fn sample(&mut self, frame: &Frame) {
         let targets = Targets::new(
             &self.reference,
-            self.start_time,
+            self.track_start,
             &self.nominal,
             &self.settings,
         );
@@ -217,7 +218,7 @@ impl Controller {
             yaw: self.yaw,
         };
         let c = laws
-            .evaluate(time - self.start_time, &m)
+            .evaluate(time - self.track_start, &m)
             .map_err(ModelError::new)?;
         self.report(time, &c, cx);
         Ok(self.issue(time, &c))
@@ -244,6 +245,8 @@ impl Controller {
                     .anchors
                     .offsets()
                     .map(|d| AnchorOffset { dx: d.x, dy: d.y }),
+                printing: (0.0..=self.reference.trajectory().duration())
+                    .contains(&(time - self.track_start)),
             },
         }
     }
@@ -282,7 +285,7 @@ impl Model for Controller {
             coarse_pi: defaults.coarse_pi,
             fine_pi: defaults.fine_pi,
             hinf: None,
-            start_time: 0.0,
+            track_start: 0.0,
             frames: Frames::default(),
             estimator: None,
             anchors_stamp: f64::NEG_INFINITY,
@@ -325,7 +328,7 @@ impl Model for Controller {
         self.reference
             .check_pretension(&self.nominal, &self.settings, cx)
             .map_err(ModelError::new)?;
-        self.start_time = start;
+        self.track_start = start + p.start_delay;
         self.frames = Frames::default();
         self.estimator = None;
         self.anchors_stamp = f64::NEG_INFINITY;

@@ -18,8 +18,18 @@ use crate::trajectory::limits::{MAX_SPEED, MIN_SPEED};
 pub(super) const AXES_B: [&str; 6] = ["x", "y", "z", "alpha", "beta", "zeta"];
 
 /// Defaults of tau_min and tau_max, N m: no negative torque (a drum only pulls), and the drum
-/// motors' limit (tau_pre_min starts at the coarse plant's own).
+/// motors' limit.
 pub(super) const TORQUE_LIMITS: [f64; 2] = [0.0, DRUM_MOTOR.max];
+
+/// Default of tau_pre_min \[N m\]: below the coarse plant's start pre-tension (the thesis's
+/// 2000 N m), since the peak tensions and torques scale with this floor and the drum motors'
+/// limit binds at the thesis's on the misaligned site; 750 N m loses cables' tautness
+/// (docs/pretension).
+pub(super) const TAU_PRE_MIN: f64 = 1250.0;
+
+/// Default of start_delay \[s\]: the start-up transient of a misaligned set-up lasts about a
+/// tenth of that (docs/sensors).
+pub(super) const START_DELAY: f64 = 1.0;
 
 /// Defaults of the estimator's bandwidths (rad/s): unit, plate, drums.
 pub(super) const ESTIMATOR_BANDWIDTH: [f64; 3] = [60.0, 200.0, 120.0];
@@ -35,6 +45,11 @@ pub struct Params {
     /// Printing speed \[m/s\].
     #[fmi(unit = "m/s", min = MIN_SPEED, max = MAX_SPEED, description = "printing speed along the track")]
     pub speed: f64,
+    /// How long the reference rests at the track's start before it moves \[s\]: a printer
+    /// waits at rest until the start-up has settled (the drums' first tensions, the anchors'
+    /// identification) before it extrudes.
+    #[fmi(unit = "s", min = 0.0, max = 3600.0, description = "time the reference rests at the track's start before it moves; the output printing (the extruder) is off meanwhile")]
+    pub start_delay: f64,
     /// The H-infinity controller's name or file.
     #[fmi(description = "H-infinity controller (with enable_hinf): nominal (resources/hinf.json, thesis 5-4-9), robust (resources/hinf_robust.json, 5-4-10), or a .json controller file of your own (absolute, or relative to the resources folder; format in fmu-controller/src/hinf)")]
     pub hinf_design: String,
@@ -63,7 +78,7 @@ pub struct Params {
     #[fmi(name = "integral_max_A", unit = "N.m", description = "anti-windup bound of |K_I int e| per axis")]
     pub integral_max_a: f64,
     /// Least pre-tension torque \[N m\].
-    #[fmi(unit = "N.m", description = "least drum torque of the pre-tension (20 kN of tension)")]
+    #[fmi(unit = "N.m", description = "least drum torque of the pre-tension (4-3)-(4-9), the floor every cable's torque stays above")]
     pub tau_pre_min: f64,
     /// Lower torque limit \[N m\].
     #[fmi(unit = "N.m", description = "lower limit of every torque command (no pushing cables)")]
@@ -121,6 +136,7 @@ impl Default for Params {
         Params {
             trajectory: "spiral".to_string(),
             speed: 0.1,
+            start_delay: START_DELAY,
             hinf_design: "nominal".to_string(),
             enable_hinf: false,
             enable_ff: true,
@@ -130,7 +146,7 @@ impl Default for Params {
             kp_a: 500.0,
             ki_a: 2000.0,
             integral_max_a: 1000.0,
-            tau_pre_min: nominal.tau_pre,
+            tau_pre_min: TAU_PRE_MIN,
             tau_min: TORQUE_LIMITS[0],
             tau_max: TORQUE_LIMITS[1],
             ff_lookahead: FF_LOOKAHEAD,

@@ -157,6 +157,11 @@ pub fn check_parameters(p: &Params) -> Result<Checked, ModelError> {
         require(m > 0.0, name, "must be positive (the anti-windup bound)")?;
     }
     require(
+        p.start_delay >= 0.0 && p.start_delay.is_finite(),
+        "start_delay",
+        "must be zero or positive and finite",
+    )?;
+    require(
         p.tau_pre_min > 0.0 && p.tau_pre_min.is_finite(),
         "tau_pre_min",
         "must be positive: every cable stays taut",

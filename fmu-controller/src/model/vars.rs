@@ -139,6 +139,9 @@ pub struct Outputs {
     pub tau_hinf: [f64; 4],
     /// anchor_dx_hat_i, anchor_dy_hat_i.
     pub anchor_offsets: [AnchorOffset; 4],
+    /// The reference moves along the track: the extruder's command.
+    #[fmi(description = "the reference moves along the track (from start_delay to start_delay + track_duration): the extruder's command; the nozzle error that counts is the one while printing")]
+    pub printing: bool,
 }
 
 /// What initialization computes for the master and the campaigns.

@@ -69,18 +69,20 @@ pub enum Hardware {
     Ideal,
 }
 
-/// What [`Hardware::Ideal`] sets (the instruments' and drives' part of
-/// `systems/scenarios/ideal.ssv`; a limit of 1e30 is none).
-const IDEAL: [(&str, &str); 8] = [
-    ("Sensors.ideal", "true"),
-    ("Coarse.motor_tau_max", "1e30"),
-    ("Coarse.motor_tau_rate_max", "1e30"),
-    ("Coarse.motor_time_constant", "0"),
-    ("Coarse.motor_omega_max", "1e30"),
-    ("Fine.leg_f_max", "1e30"),
-    ("Fine.leg_time_constant", "0"),
-    ("Controller.tau_max", "20000"),
-];
+/// What [`Hardware::Ideal`] sets: `systems/scenarios/ideal.ssv` less what it shares with the
+/// default scenario (the track, the wind, the controller terms), so the tests and the
+/// scenario cannot disagree on what "ideal" means.
+fn ideal_settings() -> Vec<ParamSetting> {
+    let load = |name: &str| {
+        let file = root().join(format!("systems/scenarios/{name}.ssv"));
+        cosim::ssp::load_system_parameters(&file).unwrap_or_else(|e| panic!("scenario {name}: {e}"))
+    };
+    let default = load("spiral-wind");
+    load("ideal")
+        .into_iter()
+        .filter(|s| !default.iter().any(|d| d.target == s.target))
+        .collect()
+}
 
 /// A run of the printer system being set up: parameters (applied in order, the last value
 /// wins) and the master.
@@ -106,7 +108,8 @@ fn setting(target: &str, value: String) -> ParamSetting {
 }
 
 /// What a run records besides the extra channels asked for.
-const CHANNELS: [&str; 12] = [
+const CHANNELS: [&str; 13] = [
+    "Controller.printing",
     "Coarse.x_A",
     "Coarse.y_A",
     "Fine.x_B",
@@ -132,9 +135,7 @@ impl Printer {
             channels: CHANNELS.iter().map(|c| c.to_string()).collect(),
         };
         if hardware == Hardware::Ideal {
-            for (target, value) in IDEAL {
-                p = p.set(target, value);
-            }
+            p.settings.extend(ideal_settings());
         }
         p
     }
@@ -306,6 +307,16 @@ impl Run {
     /// The nozzle error |(x_B - x_ref, y_B - y_ref)| per point [m].
     pub fn nozzle_error(&self) -> Vec<f64> {
         self.error("Fine.x_B", "Fine.y_B")
+    }
+
+    /// The largest of `values` while the Controller's `printing` is on (recorded as 1).
+    pub fn max_printing(&self, values: &[f64]) -> f64 {
+        self.channel("Controller.printing")
+            .iter()
+            .zip(values)
+            .filter(|(p, _)| **p != 0.0)
+            .map(|(_, v)| *v)
+            .fold(0.0, f64::max)
     }
 
     /// The largest of `values` from `from` [s] on.

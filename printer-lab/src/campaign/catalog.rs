@@ -3,7 +3,7 @@
 //! 6), `sensors` (the instrument and drive budget, [`super::budget`]) and `pretension` (thesis
 //! recommendation 1, [`super::pretension`]), each with the figures it draws
 //! ([`super::gallery`]) and its findings. A run that drives a whole track stops when the
-//! Controller says the track ends ([`Facts::track_duration`]), plus a settling time.
+//! Controller says the track ends ([`Facts::track_end`]), plus a settling time.
 //!
 //! The quick and thesis campaigns reproduce the thesis's experiments, so they run on its
 //! assumption of ideal measurement (5-1-1) and ideal drives ([`ideal`]); only the thesis
@@ -187,7 +187,7 @@ pub(super) fn full_track(
     track: &'static str,
     speed: f64,
 ) -> Result<f64, CampaignError> {
-    Ok(facts.track_duration(track, speed)? + SETTLE)
+    Ok(facts.track_end(track, speed)? + SETTLE)
 }
 
 /// Open and closed loop, each with wind and calm, on the spiral at 0.3 m/s.

@@ -19,12 +19,6 @@ use super::trace::{tracer, Trace};
 use super::{CampaignError, RunSpec};
 use crate::observe::{Summary, SummaryReport};
 
-/// The end of the start-up (s): a run's nozzle error is also judged from then on
-/// ([`Metrics::nozzle_settled`]), since a set-up whose anchors are misaligned starts with the
-/// controller's pre-tension off the plant's balance, which a printer can wait out before it
-/// prints.
-pub const START: f64 = 1.0;
-
 /// A run's metrics: the numbers of the report's tables.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Metrics {
@@ -38,9 +32,14 @@ pub struct Metrics {
     /// (drum torque, slew rate or speed) and the Fine stage's `leg_limited` (leg force);
     /// `None` for a system without that output.
     pub limited: Limited,
-    /// Largest nozzle error (m), the plate's (x_B, y_B) from the reference, from [`START`]
-    /// on; `None` for a system without those outputs.
-    pub nozzle_settled: Option<f64>,
+}
+
+impl Metrics {
+    /// Largest nozzle error (m) while the Controller prints; `None` for a system without
+    /// the outputs.
+    pub fn nozzle_printing(&self) -> Option<f64> {
+        self.summary.nozzle_printing.map(|e| e.max)
+    }
 }
 
 /// Which drives reached a limit during a run (`None`: the system has no such output).
@@ -97,9 +96,6 @@ struct Extra {
     /// The Boolean outputs `motor_limited`, `leg_limited` (component, index), where present.
     flags: [Option<(usize, usize)>; 2],
     limited: Limited,
-    /// x_B, y_B, x_ref, y_ref (component, index), if all are present.
-    nozzle: Option<[(usize, usize); 4]>,
-    nozzle_settled: Option<f64>,
 }
 
 fn index(
@@ -124,14 +120,6 @@ fn flag(outputs: &[Ports], var: &str) -> Option<(usize, usize)> {
     })
 }
 
-/// The Real output `var` of any component.
-fn real(outputs: &[Ports], var: &str) -> Option<(usize, usize)> {
-    outputs.iter().enumerate().find_map(|(s, p)| {
-        let i = p.real_names.iter().position(|n| n == var)?;
-        Some((s, i))
-    })
-}
-
 impl Observer for Extra {
     fn start(&mut self, names: &[String], outputs: &[Ports]) -> std::io::Result<()> {
         self.torques = (1..=4)
@@ -145,23 +133,10 @@ impl Observer for Extra {
             motor: self.flags[0].map(|_| false),
             leg: self.flags[1].map(|_| false),
         };
-        let [x, y, xr, yr] = ["x_B", "y_B", "x_ref", "y_ref"].map(|v| real(outputs, v));
-        self.nozzle = x
-            .zip(y)
-            .zip(xr)
-            .zip(yr)
-            .map(|(((x, y), xr), yr)| [x, y, xr, yr]);
-        self.nozzle_settled = self.nozzle.map(|_| 0.0);
         Ok(())
     }
 
-    fn record(&mut self, time: f64, outputs: &[Ports]) -> std::io::Result<()> {
-        if let (Some([x, y, xr, yr]), Some(max), true) =
-            (self.nozzle, self.nozzle_settled.as_mut(), time >= START)
-        {
-            let at = |(s, i): (usize, usize)| outputs[s].real[i];
-            *max = max.max((at(x) - at(xr)).hypot(at(y) - at(yr)));
-        }
+    fn record(&mut self, _time: f64, outputs: &[Ports]) -> std::io::Result<()> {
         for &(s, i) in &self.torques {
             self.peak_torque = self.peak_torque.max(outputs[s].real[i].abs());
         }
@@ -214,7 +189,6 @@ fn run_one(ssp: &Path, spec: &RunSpec, cancel: &AtomicBool) -> Result<Done, RunF
         peak_torque: extra.peak_torque,
         wind_deflection: None,
         limited: extra.limited,
-        nozzle_settled: extra.nozzle_settled,
     };
     Ok(Done {
         metrics,

@@ -1,5 +1,6 @@
-//! What a campaign's plan needs to know of the printer system before any run: how long each
-//! track takes at each speed (the Controller's calculated parameter `track_duration`), where
+//! What a campaign's plan needs to know of the printer system before any run: when each
+//! track ends at each speed (the Controller's `start_delay` plus its calculated parameter
+//! `track_duration`), where
 //! the nominal anchors are (the Coarse stage's parameters `anchor_x_i`, `anchor_y_i`), and the
 //! system's own value of a parameter a sweep starts from (an instrument's default).
 //! The system says it itself: [`Probe`] initializes it through the engine and reads them, so
@@ -14,8 +15,9 @@ use super::CampaignError;
 
 /// The printer system's own figures a plan reads.
 pub trait Facts {
-    /// The duration (s) of the reference `track` driven at `speed` (m/s), ramps included.
-    fn track_duration(&mut self, track: &'static str, speed: f64) -> Result<f64, CampaignError>;
+    /// When (s) the reference `track` driven at `speed` (m/s) comes to rest at its end: the
+    /// start delay, then the track with its ramps.
+    fn track_end(&mut self, track: &'static str, speed: f64) -> Result<f64, CampaignError>;
     /// The nominal anchor (drum) positions (x, y) (m), numbered as the Coarse stage does.
     fn nominal_anchors(&mut self) -> Result<[[f64; 2]; 4], CampaignError>;
     /// The value of the Real or Integer parameter `component.variable` in the system as it
@@ -119,7 +121,7 @@ fn setting(variable: &str, value: impl ToString) -> ParamSetting {
 }
 
 impl Facts for Probe {
-    fn track_duration(&mut self, track: &'static str, speed: f64) -> Result<f64, CampaignError> {
+    fn track_end(&mut self, track: &'static str, speed: f64) -> Result<f64, CampaignError> {
         if let Some(&(_, _, d)) = self
             .durations
             .iter()
@@ -129,7 +131,8 @@ impl Facts for Probe {
         }
         let settings = vec![setting("trajectory", track), setting("speed", speed)];
         let mut sim = self.initialized(settings)?;
-        let duration = self.number(&mut sim, "Controller", "track_duration")?;
+        let duration = self.number(&mut sim, "Controller", "start_delay")?
+            + self.number(&mut sim, "Controller", "track_duration")?;
         self.durations.push((track, speed, duration));
         Ok(duration)
     }

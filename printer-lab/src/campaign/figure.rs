@@ -94,8 +94,8 @@ pub enum Curve {
 pub enum Metric {
     /// Max nozzle error (m).
     NozzleMax,
-    /// Max nozzle error after the start-up (m), [`Metrics::nozzle_settled`].
-    NozzleSettled,
+    /// Max nozzle error while printing (m), [`Metrics::nozzle_printing`].
+    NozzlePrinting,
     /// Max coarse error (m).
     CoarseMax,
     /// Peak cable tension (N).
@@ -109,7 +109,7 @@ impl Metric {
     pub fn of(self, m: &Metrics) -> Option<f64> {
         match self {
             Metric::NozzleMax => m.summary.nozzle_error.map(|e| e.max),
-            Metric::NozzleSettled => m.nozzle_settled,
+            Metric::NozzlePrinting => m.nozzle_printing(),
             Metric::CoarseMax => m.summary.coarse_error.map(|e| e.max),
             Metric::PeakTension => m.summary.peak_tension,
             Metric::PeakTorque => Some(m.peak_torque),

@@ -132,7 +132,7 @@ pub fn findings(results: &[RunResult]) -> String {
                 m.peak_torque / level,
                 e(m.summary.coarse_error.map(|e| e.max)),
                 e(m.summary.nozzle_error.map(|e| e.max)),
-                e(m.nozzle_settled),
+                e(m.nozzle_printing()),
                 m.summary
                     .slack_events
                     .map_or_else(|| "-".into(), |n| n.to_string()),

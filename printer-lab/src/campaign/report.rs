@@ -9,7 +9,6 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Duration;
 
-use super::execute::START;
 use super::figure::Skipped;
 use super::{CampaignError, Figure, Gallery, Limited, RunResult};
 use crate::observe::ErrorStats;
@@ -48,14 +47,14 @@ fn row(r: &RunResult) -> String {
         .any(|(c, v, x)| c == "Controller" && v == "enable_fine" && x == "false");
     let b = s.nozzle_error.as_ref().filter(|_| !fine_off);
     let a = s.coarse_error.as_ref();
-    let settled = f.nozzle_settled.filter(|_| !fine_off);
+    let printing = f.nozzle_printing().filter(|_| !fine_off);
     format!(
         "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n",
         r.spec.name,
         mm(a, |e| e.max),
         mm(a, |e| e.rms),
         mm(b, |e| e.max),
-        settled.map_or_else(|| "-".into(), |e| format!("{:.3}", e * 1e3)),
+        printing.map_or_else(|| "-".into(), |e| format!("{:.3}", e * 1e3)),
         mm(b, |e| e.rms),
         pct(b, |e| e.within_1mm),
         pct(b, |e| e.within_5mm),
@@ -127,8 +126,9 @@ fn to_markdown(
     let failed = results.iter().filter(|r| r.outcome.is_err()).count();
     let mut s = format!(
         "# Campaign `{campaign}`\n\n{} runs, {failed} failed, {:.1} s wall time. Errors in mm; \
-         shares are of the nozzle error (shown only where the fine stage is on); \"after {START} \
-         s\" is the nozzle error's max from then on, past the start-up; tension in N, torque \
+         shares are of the nozzle error (shown only where the fine stage is on); \"while \
+         printing\" is the nozzle error's max while the Controller's `printing` is on, past its \
+         start delay; tension in N, torque \
          (commanded) in N m; limits: the drives that reached a limit (`motor_limited`, \
          `leg_limited`); wind deflection is the largest distance of the coarse position from \
          the same run without wind (mm).\n",
@@ -144,7 +144,7 @@ fn to_markdown(
     for g in groups {
         let _ = write!(
             s,
-            "\n## {g}\n\n| run | coarse max | coarse RMS | nozzle max | nozzle max after {START} s | nozzle RMS | within 1 mm % | within 5 mm % | peak tension | peak torque | limits | wind deflection | simulated s | wall s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+            "\n## {g}\n\n| run | coarse max | coarse RMS | nozzle max | nozzle max while printing | nozzle RMS | within 1 mm % | within 5 mm % | peak tension | peak torque | limits | wind deflection | simulated s | wall s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n"
         );
         for r in results.iter().filter(|r| r.spec.group == g) {
             s.push_str(&row(r));

@@ -6,6 +6,9 @@
 //! the controller's reference (`x_ref`, `y_ref`) at the same communication point. The
 //! controller's own `e_A` and `e_B` are what it estimates from its instruments, so they are
 //! used only in a system without the plants' positions.
+//!
+//! The nozzle error that counts for a print is the one while the Controller's `printing` (the
+//! extruder's command) is on; the whole run's includes the wait at the track's start.
 
 use std::fmt::Write as _;
 use std::time::{Duration, Instant};
@@ -63,6 +66,8 @@ pub struct SummaryReport {
     pub coarse_error: Option<ErrorStats>,
     /// Nozzle error `e_B`, if some component outputs it.
     pub nozzle_error: Option<ErrorStats>,
+    /// Nozzle error while `printing` is on, if some component outputs both.
+    pub nozzle_printing: Option<ErrorStats>,
     /// Largest `tension_1`..`tension_4` seen (N), if present.
     pub peak_tension: Option<f64>,
     /// Rising edges of the Boolean `slack`, if present.
@@ -99,6 +104,7 @@ impl SummaryReport {
         for (label, stats) in [
             ("coarse error e_A", &self.coarse_error),
             ("nozzle error e_B", &self.nozzle_error),
+            ("nozzle error e_B while printing", &self.nozzle_printing),
         ] {
             if let Some(e) = stats {
                 let _ = writeln!(s, "| {label}: max | {:.3} mm |", e.max * 1e3);
@@ -167,8 +173,10 @@ pub struct Summary {
     e_b: Option<Source>,
     tensions: Vec<(usize, usize)>,
     slack: Option<(usize, usize)>,
+    printing: Option<(usize, usize)>,
     acc_a: Accumulator,
     acc_b: Accumulator,
+    acc_printing: Accumulator,
     peak_tension: f64,
     slack_events: u64,
     was_slack: bool,
@@ -191,6 +199,10 @@ impl Summary {
         SummaryReport {
             coarse_error: self.e_a.map(|_| self.acc_a.stats()),
             nozzle_error: self.e_b.map(|_| self.acc_b.stats()),
+            nozzle_printing: self
+                .e_b
+                .and(self.printing)
+                .map(|_| self.acc_printing.stats()),
             peak_tension: (!self.tensions.is_empty()).then_some(self.peak_tension),
             slack_events: self.slack.map(|_| self.slack_events),
             simulated: self.last_time - self.first_time.unwrap_or(self.last_time),
@@ -221,6 +233,7 @@ impl Observer for Summary {
             .filter_map(|k| find(outputs, |p| &p.real_names, &format!("tension_{k}")))
             .collect();
         self.slack = find(outputs, |p| &p.bool_names, "slack");
+        self.printing = find(outputs, |p| &p.bool_names, "printing");
         Ok(())
     }
 
@@ -232,7 +245,11 @@ impl Observer for Summary {
             self.acc_a.add(e.value(outputs));
         }
         if let Some(e) = &self.e_b {
-            self.acc_b.add(e.value(outputs));
+            let value = e.value(outputs);
+            self.acc_b.add(value);
+            if self.printing.is_some_and(|(s, i)| outputs[s].bool[i] != 0) {
+                self.acc_printing.add(value);
+            }
         }
         for &(s, i) in &self.tensions {
             self.peak_tension = self.peak_tension.max(outputs[s].real[i]);

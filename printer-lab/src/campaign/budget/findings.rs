@@ -2,12 +2,11 @@
 //! holds the nozzle within 1 mm with a margin of 2x (max error <= 0.5 mm), with every
 //! stronger grid point holding too; where the next weaker point does not, where the 0.5 mm
 //! line is crossed, interpolated between those two measured points (never beyond the grid).
-//! Judged twice: on the whole run, and from the end of the start-up on ([`START`]).
+//! Judged twice: on the whole run, and while the Controller prints (past its start delay).
 
 use std::fmt::Write as _;
 
 use super::{Factor, DEFAULTS, FACTORS};
-use crate::campaign::execute::START;
 use crate::campaign::figure::Metric;
 use crate::campaign::RunResult;
 
@@ -172,8 +171,8 @@ pub fn findings(results: &[RunResult]) -> String {
     for (metric, what) in [
         (Metric::NozzleMax, "over the whole run".to_string()),
         (
-            Metric::NozzleSettled,
-            format!("from t = {START} s on (past the start-up)"),
+            Metric::NozzlePrinting,
+            "while printing (past the start delay)".to_string(),
         ),
     ] {
         let _ = write!(

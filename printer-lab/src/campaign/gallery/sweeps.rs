@@ -5,7 +5,6 @@
 use crate::campaign::budget::findings::{GOAL, MARGIN};
 use crate::campaign::budget::FACTORS;
 use crate::campaign::catalog::{RunSpec, TRACKS};
-use crate::campaign::execute::START;
 use crate::campaign::facts::Facts;
 use crate::campaign::figure::{Curve, Figure, Metric, PanelSpec};
 use crate::campaign::pretension::{self, LEVELS};
@@ -40,7 +39,7 @@ pub fn sensors(runs: &[RunSpec], _facts: &mut dyn Facts) -> Result<Vec<Figure>, 
             };
             let mut curves = vec![
                 sweep("whole run".into(), Metric::NozzleMax),
-                sweep(format!("from {START} s on"), Metric::NozzleSettled),
+                sweep("while printing".into(), Metric::NozzlePrinting),
             ];
             curves.extend(limits());
             curves.push(Curve::Failed {

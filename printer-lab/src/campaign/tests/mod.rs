@@ -30,7 +30,7 @@ struct Known {
 }
 
 impl Facts for Known {
-    fn track_duration(&mut self, track: &'static str, speed: f64) -> Result<f64, CampaignError> {
+    fn track_end(&mut self, track: &'static str, speed: f64) -> Result<f64, CampaignError> {
         self.asked.push((track, speed));
         let i = TRACKS.iter().position(|t| *t == track).unwrap();
         Ok(LENGTHS[i] / speed)
@@ -229,7 +229,6 @@ fn traced_run(name: &str) -> RunResult {
             peak_torque: 0.0,
             wind_deflection: None,
             limited: Limited::default(),
-            nozzle_settled: None,
         }),
         trace: Some(tracer.into_series()),
     }

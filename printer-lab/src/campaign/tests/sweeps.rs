@@ -158,7 +158,7 @@ fn the_pretension_runs_set_the_controller_and_the_plant_alike() {
     assert_eq!(ideal.count(), 2);
 }
 
-/// A run that succeeded with this max nozzle error (m), the same past the start-up.
+/// A run that succeeded with this max nozzle error (m), the same while printing.
 fn measured(spec: RunSpec, nozzle: f64) -> RunResult {
     let e = ErrorStats {
         max: nozzle,
@@ -170,6 +170,7 @@ fn measured(spec: RunSpec, nozzle: f64) -> RunResult {
             summary: SummaryReport {
                 coarse_error: Some(e),
                 nozzle_error: Some(e),
+                nozzle_printing: Some(e),
                 peak_tension: Some(1e5),
                 slack_events: Some(0),
                 simulated: 68.0,
@@ -183,7 +184,6 @@ fn measured(spec: RunSpec, nozzle: f64) -> RunResult {
                 motor: Some(false),
                 leg: Some(true),
             },
-            nozzle_settled: Some(nozzle),
         }),
         trace: None,
     }
