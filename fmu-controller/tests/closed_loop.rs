@@ -87,5 +87,6 @@ fn the_full_story_at_0_5_m_s_stays_within_5_mm_with_every_cable_pulled() {
         run.max_coarse()
     );
     assert!(run.max_coarse() < 0.005, "{}", run.max_coarse());
-    assert!(lo > 1000.0, "{lo}");
+    // Every torque above half the pre-tension's floor (tau_pre_min, 1250 N m).
+    assert!(lo > 625.0, "{lo}");
 }

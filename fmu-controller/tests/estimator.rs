@@ -43,7 +43,11 @@ fn errors(seconds: f64) -> Vec<(f64, f64, f64)> {
     let track = Trajectory::new(TrackKind::Square, 0.5).expect("in range");
     let mut c = Fmu::<Controller>::new(None);
     assert_eq!(c.set_string("trajectory", "square"), Status::Ok);
-    assert_eq!(c.set_reals(&[("speed", 0.5)]), Status::Ok);
+    // The frames follow the track from t = 0: the reference must too.
+    assert_eq!(
+        c.set_reals(&[("speed", 0.5), ("start_delay", 0.0)]),
+        Status::Ok
+    );
     assert_eq!(c.initialize(), Status::Ok, "{}", c.log.text());
     assert_eq!(c.set_reals(&frame(&track, 0.0, WRONG)), Status::Ok);
     let mut out = vec![(0.0, c.get("e_A"), c.get("e_B"))];

@@ -100,8 +100,10 @@ fn spec_7_names_have_their_causality_and_unit() {
         assert_eq!(find(vars, name).causality, Causality::Parameter, "{name}");
     }
     assert_eq!(find(vars, "speed").range, Some((0.05, 0.5)));
+    // And the extruder's command, a Boolean.
+    assert_eq!(find(vars, "printing").causality, Causality::Output);
     let count = |causality| vars.iter().filter(|v| v.causality == causality).count();
-    assert_eq!(count(Causality::Output), outputs.len());
+    assert_eq!(count(Causality::Output), outputs.len() + 1);
     // Nothing else comes in: no plant state, no velocity, no wind force.
     assert_eq!(count(Causality::Input), inputs.len());
     let names = c.inst.table();

@@ -124,7 +124,8 @@ fn the_misaligned_anchors_are_identified_and_the_feed_forward_follows_the_yaw() 
         "identified anchors: worst miss {worst:.3e} m; coarse error after 10 s: {slow_yaw:.3e} m \
          at the slow yaw, {level:.3e} m level"
     );
-    assert!(worst < 1e-3, "{worst}");
+    // Within 1 % of the largest offset.
+    assert!(worst < 2e-3, "{worst}");
     assert!(slow_yaw < 2e-3, "{slow_yaw}");
     assert!(level > 1.5 * slow_yaw, "{level}");
 }

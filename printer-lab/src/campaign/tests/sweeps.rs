@@ -38,6 +38,8 @@ fn the_ideal_instruments_and_drives_are_the_ideal_scenarios_own() {
             "Fine.leg_f_max=1e30",
             "Fine.leg_time_constant=0",
             "Controller.tau_max=20000",
+            "Controller.tau_pre_min=2000",
+            "Controller.start_delay=0",
         ]
     );
 }
