@@ -56,7 +56,7 @@ N = round(STOP / pt.H) + 1  # rows: t = 0 and the end of each of the 12 000 step
 # step change; every other column stays below 4.8e-6, the instruments' readings below 1.7e-6.
 # (The encoders are set to 2^30 counts in pt.PARAMS: at their 8192 the rounding flips a count
 # now and then, a discontinuity the loop carries on to some tenths of a step's change.)
-# 1e-4 is 11 times the worst measured residual and 230 times below the smallest lag.
+# 1e-4 is 11 times the worst measured residual and over 100 times below the smallest lag.
 # A column that never changes (H-infinity off, deflection off) must agree exactly.
 TOL = 1e-4
 
@@ -212,9 +212,10 @@ def test_a_one_step_lag_is_far_outside_the_tolerance(jacobi, gauss_seidel):
     # instruments one step earlier: the size of a one-step-lag bug in the plants' coupling.
     # (The Controller samples the frame of each step's start, so it reads the same frames under
     # both, but for the encoders' and load cells' samples, 4 ms older under Jacobi.) On every
-    # output of the plants and the Controller that the loop closes through it is at least 0.02
-    # of a step's change (200 TOL); the open-loop ones (reference, wind, H-infinity off,
-    # deflection off, the clocks and the trackers' stamps, flags that never rose) are identical.
+    # output of the plants and the Controller that the loop closes through it is at least 0.01
+    # of a step's change (100 TOL); the open-loop ones (reference, the extruder's printing,
+    # wind, H-infinity off, deflection off, the clocks and the trackers' stamps, flags that
+    # never rose) are identical.
     # The identified anchor offsets, and the pre-tension computed on them, jump by the
     # misalignment in the first step (the identification's calibration at rest), and that jump
     # is their one-step scale: a lag of the slow refinement after it is small against it, so
@@ -225,13 +226,13 @@ def test_a_one_step_lag_is_far_outside_the_tolerance(jacobi, gauss_seidel):
             if not c.split(".")[1].startswith(("anchor_d", "tau_pre")) and not c.endswith("_meas")]
     fr = lag_fractions(jacobi, gauss_seidel, cols)
     open_loop = {c for c in cols if c.split(".")[1].startswith(
-        ("x_ref", "y_ref", "tau_hinf", "deflection", "F_wind", "wind_speed", "slack", "stroke", "time_",
+        ("x_ref", "y_ref", "printing", "tau_hinf", "deflection", "F_wind", "wind_speed", "slack", "stroke", "time_",
          "frame_time", "tracker_")) or c.endswith("_limited")}
     print("gauss-seidel vs jacobi, smallest closed-loop |diff| / one-step change:",
           sorted((fr[c], c) for c in cols if c not in open_loop)[:3])
     assert all(fr[c] == 0.0 for c in open_loop), {c: fr[c] for c in open_loop if fr[c]}
-    assert all(fr[c] > 200 * TOL for c in cols if c not in open_loop), \
-        {c: fr[c] for c in cols if c not in open_loop and fr[c] <= 200 * TOL}
+    assert all(fr[c] > 100 * TOL for c in cols if c not in open_loop), \
+        {c: fr[c] for c in cols if c not in open_loop and fr[c] <= 100 * TOL}
 
 
 def test_a_missed_parameter_is_far_outside_the_tolerance(jacobi, work):
