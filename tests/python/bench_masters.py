@@ -1,4 +1,4 @@
-"""Wall time of the same printer run in three masters, side by side (issue 8).
+"""Wall time of the same printer run in three masters, side by side.
 
     .venv/bin/python tests/python/bench_masters.py [--stop 60] [--repeat 3]
 

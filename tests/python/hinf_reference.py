@@ -1,4 +1,4 @@
-"""Reference side of the H-infinity cross-check (issue 6, SPEC section 5).
+"""Reference side of the H-infinity cross-check (SPEC section 5).
 
 Generates random generalized plants with a fixed seed (2-30 states; stable, open-loop unstable,
 lightly damped and badly scaled ones), writes them in the JSON format of `robust_design::ss`,

@@ -1,4 +1,4 @@
-"""Third-party cross-checks of the orchestrator (issue 7): the same FMUs run by fmpy and libcosim.
+"""Third-party cross-checks of the orchestrator: the same FMUs run by fmpy and libcosim.
 
 1. An FMU from another exporter (pythonfmu, built here from tests/python/data/pyfmu_integrator.py)
    runs in the orchestrator with the same Real, Integer and Boolean results as in fmpy.
