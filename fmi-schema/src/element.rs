@@ -6,6 +6,8 @@
 //! content under its annotations. The macro derives the options from the field's type, so a
 //! structure reads as the standard's table of attributes and children.
 
+use crate::fmi2::VariableType;
+
 /// Declares XML elements as serde structures with public fields, deriving `Clone`, `Debug`,
 /// `Default`, `PartialEq`, `Serialize` and `Deserialize`.
 ///
@@ -46,6 +48,37 @@ macro_rules! element {
     (@type $head:tt [$($done:tt)*] [$($attrs:tt)*] $field:ident : $t:ty, $($rest:tt)*) => {
         element!(@fields $head [$($done)* $($attrs)* pub $field: $t,] $($rest)*);
     };
+}
+
+/// One of the five alternatives FMI 2.0 and SSP allow where a value has a type: a variable's
+/// type element ([`crate::fmi2::TypeElement`]) or a parameter's value element
+/// ([`crate::ssp::ParameterValue`]). Generic over what each alternative holds, so that the
+/// five and their [`VariableType`] are spelled once for both standards.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum OfType<R, I, B, S, E> {
+    /// `<Real>`.
+    Real(R),
+    /// `<Integer>`.
+    Integer(I),
+    /// `<Boolean>`.
+    Boolean(B),
+    /// `<String>`.
+    String(S),
+    /// `<Enumeration>`.
+    Enumeration(E),
+}
+
+impl<R, I, B, S, E> OfType<R, I, B, S, E> {
+    /// Which of the five it is.
+    pub fn kind(&self) -> VariableType {
+        match self {
+            OfType::Real(_) => VariableType::Real,
+            OfType::Integer(_) => VariableType::Integer,
+            OfType::Boolean(_) => VariableType::Boolean,
+            OfType::String(_) => VariableType::String,
+            OfType::Enumeration(_) => VariableType::Enumeration,
+        }
+    }
 }
 
 /// The one element present among `all`, the alternatives the standard allows in one place

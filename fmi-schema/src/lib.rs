@@ -36,3 +36,4 @@ pub mod fmi2;
 pub mod ssp;
 
 pub use attr::{Attr, AttrError, AttrValue, Indices};
+pub use element::OfType;

@@ -2,9 +2,9 @@
 
 use std::fmt;
 
-use super::enums::{BaseType, Causality, Initial, Variability, VariableType};
+use super::enums::{BaseType, Causality, Initial, Variability};
 use crate::attr::Attr;
-use crate::element::exactly_one;
+use crate::element::{exactly_one, OfType};
 
 element! {
     /// `<ModelVariables>`; a variable's 1-based position here is its ModelStructure index.
@@ -59,19 +59,8 @@ pub enum TypeElementError {
 }
 
 /// The type element of a variable, borrowed.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum TypeElement<'a> {
-    /// `<Real>`.
-    Real(&'a Real),
-    /// `<Integer>`.
-    Integer(&'a Integer),
-    /// `<Boolean>`.
-    Boolean(&'a Boolean),
-    /// `<String>`.
-    String(&'a StringType),
-    /// `<Enumeration>`.
-    Enumeration(&'a EnumerationType),
-}
+pub type TypeElement<'a> =
+    OfType<&'a Real, &'a Integer, &'a Boolean, &'a StringType, &'a EnumerationType>;
 
 impl ScalarVariable {
     /// The variable's one type element.
@@ -88,17 +77,6 @@ impl ScalarVariable {
 }
 
 impl TypeElement<'_> {
-    /// Which of the five elements it is.
-    pub fn kind(&self) -> VariableType {
-        match self {
-            TypeElement::Real(_) => VariableType::Real,
-            TypeElement::Integer(_) => VariableType::Integer,
-            TypeElement::Boolean(_) => VariableType::Boolean,
-            TypeElement::String(_) => VariableType::String,
-            TypeElement::Enumeration(_) => VariableType::Enumeration,
-        }
-    }
-
     /// The element's name.
     pub fn name(&self) -> &'static str {
         self.kind().as_str()

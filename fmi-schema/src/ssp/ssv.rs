@@ -1,8 +1,7 @@
 //! `<ssv:ParameterSet>`: named parameter values, in a `.ssv` file or inline in a binding.
 
 use crate::attr::Attr;
-use crate::element::exactly_one;
-use crate::fmi2::VariableType;
+use crate::element::{exactly_one, OfType};
 
 element! {
     /// The root of a `.ssv` file.
@@ -62,39 +61,24 @@ pub enum ValueElementError {
     Several,
 }
 
-/// The value element of a parameter, borrowed.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum ParameterValue<'a> {
-    /// `<ssv:Real>`.
-    Real(&'a RealValue),
-    /// `<ssv:Integer>`.
-    Integer(&'a IntegerValue),
-    /// `<ssv:Boolean>`.
-    Boolean(&'a BooleanValue),
-    /// `<ssv:String>`.
-    String(&'a StringValue),
-    /// `<ssv:Enumeration>`.
-    Enumeration(&'a EnumerationValue),
-}
+/// The value element of a parameter, borrowed (SSP's value types are FMI 2.0's).
+pub type ParameterValue<'a> = OfType<
+    &'a RealValue,
+    &'a IntegerValue,
+    &'a BooleanValue,
+    &'a StringValue,
+    &'a EnumerationValue,
+>;
 
 impl ParameterValue<'_> {
-    /// The type the element names (SSP's value types are FMI 2.0's).
-    pub fn kind(&self) -> VariableType {
-        self.kind_and_text().0
-    }
-
     /// The `value` attribute as written.
     pub fn text(&self) -> &str {
-        self.kind_and_text().1
-    }
-
-    fn kind_and_text(&self) -> (VariableType, &str) {
         match self {
-            ParameterValue::Real(v) => (VariableType::Real, v.value.text()),
-            ParameterValue::Integer(v) => (VariableType::Integer, v.value.text()),
-            ParameterValue::Boolean(v) => (VariableType::Boolean, v.value.text()),
-            ParameterValue::String(v) => (VariableType::String, &v.value),
-            ParameterValue::Enumeration(v) => (VariableType::Enumeration, &v.value),
+            ParameterValue::Real(v) => v.value.text(),
+            ParameterValue::Integer(v) => v.value.text(),
+            ParameterValue::Boolean(v) => v.value.text(),
+            ParameterValue::String(v) => &v.value,
+            ParameterValue::Enumeration(v) => &v.value,
         }
     }
 }
