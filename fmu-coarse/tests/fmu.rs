@@ -160,8 +160,7 @@ fn a_start_outside_the_workspace_is_refused_by_name() {
 #[test]
 fn an_unknown_wind_mode_is_refused_by_name() {
     let mut f = Fmu::<CoarseStage>::new(None);
-    let vr = f.vr("wind_mode");
-    f.inst.set_string(&[vr], &["gusty"]);
+    f.set_string("wind_mode", "gusty");
     assert_eq!(f.initialize(), Status::Error);
     assert!(f.log.messages().last().unwrap().1.contains("wind_mode"));
 }
@@ -180,8 +179,7 @@ fn a_nan_torque_is_refused() {
 #[test]
 fn external_wind_pushes_the_unit_downwind() {
     let mut f = Fmu::<CoarseStage>::new(None);
-    let vr = f.vr("wind_mode");
-    f.inst.set_string(&[vr], &["external"]);
+    assert_eq!(f.set_string("wind_mode", "external"), Status::Ok);
     f.initialize();
     f.set("wind_speed", 10.0);
     f.set("wind_direction", std::f64::consts::FRAC_PI_2);
@@ -197,10 +195,8 @@ fn external_wind_pushes_the_unit_downwind() {
 fn same_wind_seed_same_run_other_seed_other_run() {
     let run = |seed: i32| {
         let mut f = Fmu::<CoarseStage>::new(None);
-        let vr = f.vr("wind_mode");
-        f.inst.set_string(&[vr], &["model"]);
-        let vs = f.vr("wind_seed");
-        f.inst.set_integer(&[vs], &[seed]);
+        assert_eq!(f.set_string("wind_mode", "model"), Status::Ok);
+        assert_eq!(f.set_integer("wind_seed", seed), Status::Ok);
         f.initialize();
         f.steps(400, 0.005);
         (f.get("x_A"), f.get("wind_speed_actual"))
@@ -282,8 +278,7 @@ fn slack_cables_are_reported_once_and_carry_nothing() {
 #[test]
 fn saved_states_continue_bit_for_bit() {
     let mut f = Fmu::<CoarseStage>::new(None);
-    let vr = f.vr("wind_mode");
-    f.inst.set_string(&[vr], &["model"]);
+    assert_eq!(f.set_string("wind_mode", "model"), Status::Ok);
     f.initialize();
     f.set("tau_3", 2300.0);
     f.steps(100, 0.005);
@@ -305,8 +300,7 @@ fn saved_states_continue_bit_for_bit() {
 #[test]
 fn support_deflection_rests_with_the_anchors_pulled_in() {
     let mut f = Fmu::<CoarseStage>::new(None);
-    let vr = f.vr("deflection_enabled");
-    f.inst.set_boolean(&[vr], &[true]);
+    assert_eq!(f.set_bool("deflection_enabled", true), Status::Ok);
     assert_eq!(f.initialize(), Status::Ok);
     // k_b x = H: 20 kN / 5.8e5 N/m = 3.4 cm towards the unit.
     let d = f.get("deflection_2");

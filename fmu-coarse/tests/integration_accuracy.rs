@@ -47,6 +47,14 @@ fn error_against_finer(p: &Params) -> (f64, f64) {
     (position, angle)
 }
 
+/// The run of `p` ends within 1e-6 m and 1e-6 rad of the 100x finer one.
+fn assert_within_a_micron(case: &str, p: &Params) {
+    let (pos, ang) = error_against_finer(p);
+    println!("{case}: position error {pos:e} m, angle error {ang:e} rad");
+    assert!(pos < 1e-6, "position error {pos:e} m");
+    assert!(ang < 1e-6, "angle error {ang:e} rad");
+}
+
 #[test]
 fn integration_error_against_a_100x_finer_step() {
     let p = Params {
@@ -55,10 +63,7 @@ fn integration_error_against_a_100x_finer_step() {
         psi_start: 0.02,
         ..Params::default()
     };
-    let (pos, ang) = error_against_finer(&p);
-    println!("defaults: position error {pos:e} m, angle error {ang:e} rad");
-    assert!(pos < 1e-6, "position error {pos:e} m");
-    assert!(ang < 1e-6, "angle error {ang:e} rad");
+    assert_within_a_micron("defaults", &p);
 }
 
 #[test]
@@ -70,8 +75,5 @@ fn integration_error_off_centre_with_support_deflection() {
         phi_start: 0.02,
         ..Params::default()
     };
-    let (pos, ang) = error_against_finer(&p);
-    println!("deflection at (3, 2): position error {pos:e} m, angle error {ang:e} rad");
-    assert!(pos < 1e-6, "position error {pos:e} m");
-    assert!(ang < 1e-6, "angle error {ang:e} rad");
+    assert_within_a_micron("deflection at (3, 2)", &p);
 }

@@ -13,16 +13,11 @@ const H: f64 = 0.005;
 const NONE: f64 = 1e30;
 
 fn coarse(params: &[(&str, f64)]) -> Fmu<CoarseStage> {
-    let mut f = Fmu::<CoarseStage>::new(None);
-    assert_eq!(f.set_reals(params), Status::Ok);
-    assert_eq!(f.initialize(), Status::Ok, "{}", f.log.text());
-    f
+    Fmu::initialized(params)
 }
 
 fn torques(f: &mut Fmu<CoarseStage>, tau: [f64; 4]) {
-    let names = ["tau_1", "tau_2", "tau_3", "tau_4"];
-    let pairs: Vec<(&str, f64)> = names.iter().copied().zip(tau).collect();
-    assert_eq!(f.set_reals(&pairs), Status::Ok);
+    assert_eq!(f.set_array("tau", &tau), Status::Ok);
 }
 
 #[test]

@@ -61,13 +61,8 @@ fn non_finite_measurements_are_refused() {
         ("frame_time", f64::INFINITY),
     ] {
         assert_eq!(c.set_reals(&[(name, value)]), Status::Error);
-        assert!(
-            c.log
-                .text()
-                .contains(&format!("{name} = {value} is not a finite number")),
-            "{}",
-            c.log.text()
-        );
+        c.log
+            .assert_contains(&format!("{name} = {value} is not a finite number"));
     }
 }
 

@@ -115,13 +115,8 @@ fn hinf_design_selects_the_robust_file_a_users_file_or_is_refused() {
     let mut c = with_file(dir.path(), &one_state().to_string());
     assert_eq!(c.set_string("hinf_design", "robustest"), Status::Ok);
     assert_eq!(c.initialize(), Status::Error);
-    assert!(
-        c.log
-            .text()
-            .contains("parameter hinf_design: 'robustest' is neither nominal, robust"),
-        "{}",
-        c.log.text()
-    );
+    c.log
+        .assert_contains("parameter hinf_design: 'robustest' is neither nominal, robust");
 }
 
 #[test]
@@ -130,13 +125,8 @@ fn a_step_other_than_the_sample_time_is_refused() {
     let mut c = with_file(dir.path(), &one_state().to_string());
     assert_eq!(c.initialize(), Status::Ok);
     assert_eq!(c.inst.do_step(0.0, 0.01), Status::Error);
-    assert!(
-        c.log
-            .text()
-            .contains("discretized for a 0.005 s step, but the master steps 0.01 s"),
-        "{}",
-        c.log.text()
-    );
+    c.log
+        .assert_contains("discretized for a 0.005 s step, but the master steps 0.01 s");
 }
 
 #[test]
@@ -185,13 +175,8 @@ fn malformed_files_are_refused_with_the_rule_they_break() {
     let dir = tempfile::tempdir().expect("temporary folder");
     let mut c = with_file(dir.path(), "{ not json");
     assert_eq!(c.initialize(), Status::Error);
-    assert!(
-        c.log
-            .text()
-            .contains("is not a valid H-infinity controller file"),
-        "{}",
-        c.log.text()
-    );
+    c.log
+        .assert_contains("is not a valid H-infinity controller file");
 }
 
 #[test]

@@ -8,20 +8,15 @@ use fmu_fine::FineStage;
 const H: f64 = 0.005;
 
 fn fine(params: &[(&str, f64)]) -> Fmu<FineStage> {
-    let mut f = Fmu::<FineStage>::new(None);
-    assert_eq!(f.set_reals(params), Status::Ok);
-    assert_eq!(f.initialize(), Status::Ok, "{}", f.log.text());
-    f
+    Fmu::initialized(params)
 }
 
 fn forces(f: &mut Fmu<FineStage>, values: [f64; 6]) {
-    let names = ["f_1", "f_2", "f_3", "f_4", "f_5", "f_6"];
-    let pairs: Vec<(&str, f64)> = names.iter().copied().zip(values).collect();
-    assert_eq!(f.set_reals(&pairs), Status::Ok);
+    assert_eq!(f.set_array("f", &values), Status::Ok);
 }
 
 fn holding(f: &mut Fmu<FineStage>) -> [f64; 6] {
-    std::array::from_fn(|i| f.get(&format!("leg_force_{}", i + 1)))
+    f.get_array("leg_force")
 }
 
 #[test]

@@ -109,8 +109,7 @@ fn a_latency_of_any_length_shows_the_plant_at_the_sample_s_instant() {
 fn encoder_readings_are_whole_counts() {
     let counts = 4096.0;
     let mut f = Fmu::<Sensors>::new(None);
-    let vr = f.vr("encoder_counts");
-    assert_eq!(f.inst.set_integer(&[vr], &[counts as i32]), Status::Ok);
+    assert_eq!(f.set_integer("encoder_counts", counts as i32), Status::Ok);
     assert_eq!(f.initialize(), Status::Ok);
     let q = std::f64::consts::TAU / counts;
     for k in 0..40 {
@@ -206,8 +205,7 @@ fn bad_parameters_are_refused_by_name() {
     ] {
         let mut f = Fmu::<Sensors>::new(None);
         let status = if name == "encoder_counts" || name == "tracker_dropout_length" {
-            let vr = f.vr(name);
-            f.inst.set_integer(&[vr], &[value as i32])
+            f.set_integer(name, value as i32)
         } else {
             f.set(name, value)
         };
@@ -243,8 +241,7 @@ fn errors(params: &[(&str, f64)], seed: i32, n: usize) -> Vec<[f64; 5]> {
     ];
     let mut f = Fmu::<Sensors>::new(None);
     assert_eq!(f.set_reals(params), Status::Ok);
-    let vr = f.vr("sensor_seed");
-    assert_eq!(f.inst.set_integer(&[vr], &[seed]), Status::Ok);
+    assert_eq!(f.set_integer("sensor_seed", seed), Status::Ok);
     assert_eq!(f.initialize(), Status::Ok, "{}", f.log.text());
     (0..n)
         .map(|k| {
@@ -373,8 +370,7 @@ fn a_slow_tracker_holds_each_sample_until_the_next() {
 fn the_encoders_step_by_one_count_of_2_pi_over_encoder_counts() {
     let counts = 4096;
     let mut f = Fmu::<Sensors>::new(None);
-    let vr = f.vr("encoder_counts");
-    assert_eq!(f.inst.set_integer(&[vr], &[counts]), Status::Ok);
+    assert_eq!(f.set_integer("encoder_counts", counts), Status::Ok);
     assert_eq!(f.initialize(), Status::Ok);
     let q = std::f64::consts::TAU / f64::from(counts);
     let mut levels = Vec::new();

@@ -42,6 +42,14 @@ impl Log {
             .map(|(level, message)| format!("{level:?}: {message}\n"))
             .collect()
     }
+
+    /// Panics, showing every message, unless the log contains `part`: the rule a refused
+    /// call must name.
+    #[track_caller]
+    pub fn assert_contains(&self, part: &str) {
+        let text = self.text();
+        assert!(text.contains(part), "no {part:?} in the log:\n{text}");
+    }
 }
 
 /// Value reference of the variable `name` of `inst`; panics naming it if there is none.
@@ -74,6 +82,15 @@ impl<M: Model> Fmu<M> {
             log,
             time: 0.0,
         }
+    }
+
+    /// A fresh instance given the Real parameters `params` and initialized; panics with the
+    /// log if the model refuses them.
+    pub fn initialized(params: &[(&str, f64)]) -> Self {
+        let mut f = Self::new(None);
+        assert_eq!(f.set_reals(params), Status::Ok);
+        assert_eq!(f.initialize(), Status::Ok, "{}", f.log.text());
+        f
     }
 
     /// Value reference of `name`.
@@ -111,10 +128,32 @@ impl<M: Model> Fmu<M> {
         self.inst.set_real(&vrs, &values)
     }
 
+    /// Sets the Reals `name_1`, `name_2`, ... (a SPEC array) to `values`, in one call.
+    pub fn set_array(&mut self, name: &str, values: &[f64]) -> Status {
+        let names: Vec<String> = (1..=values.len()).map(|i| format!("{name}_{i}")).collect();
+        let pairs: Vec<(&str, f64)> = names
+            .iter()
+            .map(String::as_str)
+            .zip(values.iter().copied())
+            .collect();
+        self.set_reals(&pairs)
+    }
+
+    /// Reads the Reals `name_1` .. `name_N` (a SPEC array); the reads must succeed.
+    pub fn get_array<const N: usize>(&mut self, name: &str) -> [f64; N] {
+        std::array::from_fn(|i| self.get(&format!("{name}_{}", i + 1)))
+    }
+
     /// Sets a Boolean by name.
     pub fn set_bool(&mut self, name: &str, value: bool) -> Status {
         let r = self.vr(name);
         self.inst.set_boolean(&[r], &[i64::from(value)])
+    }
+
+    /// Sets an Integer (or an Enumeration) by name.
+    pub fn set_integer(&mut self, name: &str, value: i32) -> Status {
+        let r = self.vr(name);
+        self.inst.set_integer(&[r], &[value])
     }
 
     /// Sets a String by name.
