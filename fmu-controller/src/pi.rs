@@ -72,13 +72,19 @@ mod tests {
     use super::*;
     use nalgebra::Vector2;
 
-    #[test]
-    fn integrates_a_held_error_exactly() {
-        let mut pi = Pi::new(
+    /// K_P = 500 and K_I = 2000 on both axes, the integral term bounded by
+    /// `integral_max`.
+    fn gains_500_2000(integral_max: f64) -> Pi<2> {
+        Pi::new(
             Vector2::new(500.0, 500.0),
             Vector2::new(2000.0, 2000.0),
-            1e9,
-        );
+            integral_max,
+        )
+    }
+
+    #[test]
+    fn integrates_a_held_error_exactly() {
+        let mut pi = gains_500_2000(1e9);
         let e = Vector2::new(0.01, -0.02);
         for _ in 0..200 {
             pi.advance(&e, 0.005, false);
@@ -93,11 +99,7 @@ mod tests {
 
     #[test]
     fn the_integral_term_stays_within_its_bound() {
-        let mut pi = Pi::new(
-            Vector2::new(500.0, 500.0),
-            Vector2::new(2000.0, 2000.0),
-            300.0,
-        );
+        let mut pi = gains_500_2000(300.0);
         for _ in 0..10_000 {
             pi.advance(&Vector2::new(0.5, -0.5), 0.005, false);
         }

@@ -19,6 +19,14 @@ fn find<'a>(vars: &'a [Variable], name: &str) -> &'a Variable {
         .unwrap_or_else(|| panic!("no variable {name}"))
 }
 
+/// Each `(name, unit)` of `expected` is declared with `causality` and that unit.
+fn assert_declared(vars: &[Variable], expected: &[(String, &str)], causality: Causality) {
+    for (name, unit) in expected {
+        let v = find(vars, name);
+        assert_eq!((v.causality, v.unit), (causality, Some(*unit)), "{name}");
+    }
+}
+
 fn indexed(prefix: &str, n: usize) -> Vec<String> {
     (1..=n).map(|i| format!("{prefix}_{i}")).collect()
 }
@@ -40,14 +48,7 @@ fn spec_7_names_have_their_causality_and_unit() {
         let identified = indexed(&format!("anchor_{axis}_hat"), 4);
         outputs.extend(identified.into_iter().map(|n| (n, "m")));
     }
-    for (name, unit) in &outputs {
-        let v = find(vars, name);
-        assert_eq!(
-            (v.causality, v.unit),
-            (Causality::Output, Some(*unit)),
-            "{name}"
-        );
-    }
+    assert_declared(vars, &outputs, Causality::Output);
     let mut inputs: Vec<(String, &str)> = Vec::new();
     for n in ["x_A", "y_A", "z_A", "x_B", "y_B", "z_B"] {
         inputs.push((format!("{n}_meas"), "m"));
@@ -74,14 +75,7 @@ fn spec_7_names_have_their_causality_and_unit() {
     ] {
         inputs.push((n.to_owned(), "s"));
     }
-    for (name, unit) in &inputs {
-        let v = find(vars, name);
-        assert_eq!(
-            (v.causality, v.unit),
-            (Causality::Input, Some(*unit)),
-            "{name}"
-        );
-    }
+    assert_declared(vars, &inputs, Causality::Input);
     for name in [
         "trajectory",
         "speed",

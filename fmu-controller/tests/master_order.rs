@@ -120,6 +120,16 @@ fn report(what: &str, a: &Run, b: &Run) {
 /// differs (v h at 0.3 m/s), which the fine loop rejects.
 const APART: f64 = 0.5e-3;
 
+/// Under either master the nozzle stays within 1 mm, and the two trajectories within
+/// [`APART`] of each other.
+fn assert_nozzles_within_1_mm_and_close(a: &Run, b: &Run) {
+    for run in [a, b] {
+        assert!(run.max_nozzle() < 1e-3, "{}", run.max_nozzle());
+    }
+    let apart = nozzle_apart(a, b);
+    assert!(apart < APART, "{apart}");
+}
+
 #[test]
 fn gauss_seidel_and_jacobi_give_the_controller_the_same_frames_and_the_nozzle_within_1_mm() {
     let gs = default_run(Printer::new(Hardware::Realistic)).run(SECONDS);
@@ -149,12 +159,7 @@ fn gauss_seidel_and_jacobi_give_the_controller_the_same_frames_and_the_nozzle_wi
     // That older sample is all that separates the coarse loops.
     let (coarse, _) = compare(&gs, &jacobi, "coarse");
     assert!(coarse < APART, "{coarse}");
-    // Under either master the nozzle stays within 1 mm.
-    for run in [&gs, &jacobi] {
-        assert!(run.max_nozzle() < 1e-3, "{}", run.max_nozzle());
-    }
-    let apart = nozzle_apart(&gs, &jacobi);
-    assert!(apart < APART, "{apart}");
+    assert_nozzles_within_1_mm_and_close(&gs, &jacobi);
 }
 
 #[test]
@@ -178,11 +183,7 @@ fn with_latencies_of_a_step_the_coarse_loop_is_the_same_bit_for_bit_under_either
     }
     let name = "Sensors.tracker_B_stamp";
     assert_eq!(gs.channel(name), jacobi.channel(name));
-    for run in [&gs, &jacobi] {
-        assert!(run.max_nozzle() < 1e-3, "{}", run.max_nozzle());
-    }
-    let apart = nozzle_apart(&gs, &jacobi);
-    assert!(apart < APART, "{apart}");
+    assert_nozzles_within_1_mm_and_close(&gs, &jacobi);
 }
 
 #[test]
@@ -200,11 +201,5 @@ fn gauss_seidel_with_the_controller_first_keeps_the_nozzle_within_1_mm() {
     );
     let name = "Sensors.frame_time";
     assert_eq!(plants_first.channel(name), controller_first.channel(name));
-    assert!(
-        controller_first.max_nozzle() < 1e-3,
-        "{}",
-        controller_first.max_nozzle()
-    );
-    let apart = nozzle_apart(&plants_first, &controller_first);
-    assert!(apart < APART, "{apart}");
+    assert_nozzles_within_1_mm_and_close(&plants_first, &controller_first);
 }
