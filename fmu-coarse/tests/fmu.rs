@@ -139,12 +139,7 @@ fn bad_parameters_are_refused_at_initialization_by_name() {
         ("k_b", 0.0),
         ("rho_c", -1000.0),
     ] {
-        let mut f = Fmu::<CoarseStage>::new(None);
-        assert_eq!(f.set(name, value), Status::Ok);
-        assert_eq!(f.initialize(), Status::Error, "{name} = {value} accepted");
-        let log = f.log.messages();
-        let (level, msg) = log.last().expect("a message");
-        assert_eq!(*level, LogLevel::Error);
+        let msg = Fmu::<CoarseStage>::assert_refused(name, value);
         assert!(msg.contains(&format!("parameter {name} ")), "{msg}");
     }
 }

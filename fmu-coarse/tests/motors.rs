@@ -109,10 +109,7 @@ fn non_positive_limits_and_a_negative_lag_are_refused_by_name() {
         ("motor_omega_max", -15.0),
         ("motor_time_constant", -1e-3),
     ] {
-        let mut f = Fmu::<CoarseStage>::new(None);
-        assert_eq!(f.set(name, value), Status::Ok);
-        assert_eq!(f.initialize(), Status::Error, "{name}");
-        assert!(f.log.last().contains(name), "{}", f.log.last());
+        Fmu::<CoarseStage>::assert_refused(name, value);
     }
 }
 

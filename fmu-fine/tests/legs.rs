@@ -76,9 +76,6 @@ fn a_non_positive_limit_and_a_negative_lag_are_refused_by_name() {
         ("leg_f_max", -200.0),
         ("leg_time_constant", -1e-3),
     ] {
-        let mut f = Fmu::<FineStage>::new(None);
-        assert_eq!(f.set(name, value), Status::Ok);
-        assert_eq!(f.initialize(), Status::Error, "{name}");
-        assert!(f.log.last().contains(name), "{}", f.log.last());
+        Fmu::<FineStage>::assert_refused(name, value);
     }
 }

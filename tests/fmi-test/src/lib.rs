@@ -93,6 +93,20 @@ impl<M: Model> Fmu<M> {
         f
     }
 
+    /// The error message with which a fresh instance given the Real parameter `name` =
+    /// `value` refuses to leave initialization; panics if it accepts the value or its last
+    /// message is not an error naming the parameter.
+    #[track_caller]
+    pub fn assert_refused(name: &str, value: f64) -> String {
+        let mut f = Self::new(None);
+        assert_eq!(f.set(name, value), Status::Ok);
+        assert_eq!(f.initialize(), Status::Error, "{name} = {value} accepted");
+        let (level, message) = f.log.messages().pop().expect("a message");
+        assert_eq!(level, LogLevel::Error, "{message}");
+        assert!(message.contains(name), "{message}");
+        message
+    }
+
     /// Value reference of `name`.
     pub fn vr(&self, name: &str) -> u32 {
         vr(&self.inst, name)
