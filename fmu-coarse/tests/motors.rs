@@ -13,16 +13,11 @@ const H: f64 = 0.005;
 const NONE: f64 = 1e30;
 
 fn coarse(params: &[(&str, f64)]) -> Fmu<CoarseStage> {
-    let mut f = Fmu::<CoarseStage>::new(None);
-    assert_eq!(f.set_reals(params), Status::Ok);
-    assert_eq!(f.initialize(), Status::Ok, "{}", f.log.text());
-    f
+    Fmu::initialized(params)
 }
 
 fn torques(f: &mut Fmu<CoarseStage>, tau: [f64; 4]) {
-    let names = ["tau_1", "tau_2", "tau_3", "tau_4"];
-    let pairs: Vec<(&str, f64)> = names.iter().copied().zip(tau).collect();
-    assert_eq!(f.set_reals(&pairs), Status::Ok);
+    assert_eq!(f.set_array("tau", &tau), Status::Ok);
 }
 
 #[test]
@@ -114,10 +109,7 @@ fn non_positive_limits_and_a_negative_lag_are_refused_by_name() {
         ("motor_omega_max", -15.0),
         ("motor_time_constant", -1e-3),
     ] {
-        let mut f = Fmu::<CoarseStage>::new(None);
-        assert_eq!(f.set(name, value), Status::Ok);
-        assert_eq!(f.initialize(), Status::Error, "{name}");
-        assert!(f.log.last().contains(name), "{}", f.log.last());
+        Fmu::<CoarseStage>::assert_refused(name, value);
     }
 }
 
