@@ -6,9 +6,10 @@
 //! Controller says the track ends ([`Facts::track_end`]), plus a settling time.
 //!
 //! The quick and thesis campaigns reproduce the thesis's experiments, so they run on its
-//! assumption of ideal measurement (5-1-1) and ideal drives ([`ideal`]); only the thesis
-//! campaign's group [`DUAL_STAGE_REALISTIC`] runs the same dual-stage runs with the realistic
-//! instruments and drives, the system's defaults.
+//! assumption of ideal measurement (5-1-1) and ideal drives, and from its start: its
+//! pre-tension floor, the track from t = 0 ([`ideal`]); only the thesis campaign's group
+//! [`DUAL_STAGE_REALISTIC`] runs the same dual-stage runs with the realistic instruments and
+//! drives and the Controller's own start (its floor and start delay), the system's defaults.
 
 use super::facts::Facts;
 use super::gallery::{self, Gallery};
@@ -243,7 +244,7 @@ fn quick(_facts: &mut dyn Facts) -> Result<Vec<RunSpec>, CampaignError> {
     with_ideal(runs)
 }
 
-/// `runs` on the thesis's ideal instruments and drives.
+/// `runs` on the thesis's ideal instruments and drives, from the thesis's start.
 fn with_ideal(mut runs: Vec<RunSpec>) -> Result<Vec<RunSpec>, CampaignError> {
     let ideal = ideal()?;
     for r in &mut runs {

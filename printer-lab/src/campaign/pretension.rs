@@ -5,7 +5,8 @@
 //! pre-tension `Coarse.tau_pre` set alike (so the unit starts in the balance the Controller
 //! holds). A group on the full story asks what a lower pre-tension's accuracy depends on:
 //! ideal instruments and drives, the feed-forward's stiffness term off, the plant started at
-//! the default pre-tension.
+//! its own default start pre-tension (the thesis's) while the Controller holds the lowered
+//! floor.
 
 use std::fmt::Write as _;
 
@@ -15,7 +16,8 @@ use super::setups::{ideal, misalignments};
 use super::variant::DUAL;
 use super::{budget, CampaignError, RunResult};
 
-/// The least pre-tension torques swept (N m); the last is the thesis's (the default).
+/// The least pre-tension torques swept (N m): the Controller's default among them, the last
+/// the thesis's, which the report compares every level with.
 pub const LEVELS: [f64; 6] = [500.0, 750.0, 1000.0, 1250.0, 1500.0, 2000.0];
 /// The speed of every run (m/s).
 const SPEED: f64 = 0.5;
@@ -30,6 +32,9 @@ const GROUPS: [&str; 4] = [
 pub const DEPENDS: &str = "what a lowered pre-tension's accuracy depends on (full story, 0.5 m/s)";
 /// The pre-tension those runs lower to (N m).
 const LOWERED: f64 = 1000.0;
+/// The Controller's parameters of the ideal scenario that set the thesis's start rather than
+/// its instruments and drives.
+const THESIS_START: [&str; 2] = ["tau_pre_min", "start_delay"];
 
 /// The name of the run of `track` at `level`.
 pub(super) fn name(track: &str, level: f64) -> String {
@@ -65,18 +70,23 @@ pub fn runs(facts: &mut dyn Facts) -> Result<Vec<RunSpec>, CampaignError> {
     }
     let track = "full_story";
     let stop = full_track(facts, track, SPEED)?;
-    let ideal = ideal()?;
-    let default = LEVELS[LEVELS.len() - 1];
+    // The ideal scenario also sets the thesis's start (its floor, no start delay); this group
+    // varies the instruments and drives only, so the level and the start stay the runs' own.
+    let ideal: Vec<Setting> = ideal()?
+        .into_iter()
+        .filter(|(c, v, _)| !(c == "Controller" && THESIS_START.contains(&v.as_str())))
+        .collect();
+    let thesis = LEVELS[LEVELS.len() - 1];
     for (level, what, extra, plant) in [
         (LOWERED, "ideal instruments and drives", ideal.clone(), true),
-        (default, "ideal instruments and drives", ideal, true),
+        (thesis, "ideal instruments and drives", ideal, true),
         (
             LOWERED,
             "no stiffness term",
             vec![set("Controller", "ff_stiffness_gain", 0)],
             true,
         ),
-        (LOWERED, "plant started at the default", Vec::new(), false),
+        (LOWERED, "plant started at its default", Vec::new(), false),
     ] {
         let mut s = settings(track, level, plant);
         s.extend(extra);
@@ -86,19 +96,19 @@ pub fn runs(facts: &mut dyn Facts) -> Result<Vec<RunSpec>, CampaignError> {
     Ok(runs)
 }
 
-/// The report's section: per track, each level's peaks and errors against the default's.
+/// The report's section: per track, each level's peaks and errors against the thesis's.
 pub fn findings(results: &[RunResult]) -> String {
     let mut s = String::from(
         "\n## Peaks and accuracy against the least pre-tension\n\nPer track, each level of \
-         `tau_pre_min` (= `Coarse.tau_pre`) against the default's (the last level): peak \
+         `tau_pre_min` (= `Coarse.tau_pre`) against the thesis's (the last level): peak \
          cable tension, peak commanded torque and its ratio to the level (the tension \
          distribution's geometric factor: the far cables at the floor, the near ones pulled \
          up to balance them), max coarse and nozzle error, slack events. A failed run's row \
-         says FAILED.\n\n| run | peak tension kN | vs default | peak torque kN m | torque / \
-         level | coarse max mm | nozzle max mm | nozzle after start-up mm | slack events \
+         says FAILED.\n\n| run | peak tension kN | vs thesis's | peak torque kN m | torque / \
+         level | coarse max mm | nozzle max mm | nozzle max while printing mm | slack events \
          |\n|---|---|---|---|---|---|---|---|---|\n",
     );
-    let default = LEVELS[LEVELS.len() - 1];
+    let thesis = LEVELS[LEVELS.len() - 1];
     for track in TRACKS {
         let find = |level: f64| {
             results
@@ -106,7 +116,7 @@ pub fn findings(results: &[RunResult]) -> String {
                 .find(|r| r.spec.name == name(track, level))
                 .map(|r| r.outcome.as_ref())
         };
-        let reference = find(default)
+        let reference = find(thesis)
             .and_then(Result::ok)
             .and_then(|m| m.summary.peak_tension);
         for level in LEVELS {

@@ -32,12 +32,13 @@ pub(super) const QUICK_MISALIGNMENT: [(&str, f64); 3] = [
 pub(super) const BEFORE: [(&str, &str); 2] = [("fine_ff_dynamics", "false"), ("f_p_ff_B", "0")];
 
 /// The scenario whose settings beyond the default run's are the thesis's assumption of ideal
-/// measurement (5-1-1) and ideal drives.
+/// measurement (5-1-1) and ideal drives, and the thesis's start (its pre-tension floor, no
+/// start delay).
 const IDEAL: &str = "ideal";
 
-/// The thesis's ideal instruments and drives: every setting of the `ideal` scenario that the
-/// default scenario (the same run with the realistic instruments and drives) does not make,
-/// so the scenario file stays their one source.
+/// The thesis's ideal instruments and drives and its start: every setting of the `ideal`
+/// scenario that the default scenario (the same run with the realistic instruments and
+/// drives) does not make, so the scenario file stays their one source.
 pub(super) fn ideal() -> Result<Vec<Setting>, CampaignError> {
     let settings = |name: &str| {
         scenario::find(name)

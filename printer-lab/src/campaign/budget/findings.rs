@@ -151,7 +151,8 @@ fn row(results: &[RunResult], f: &Factor, metric: Metric) -> String {
 }
 
 /// The report's section: how the sweep was made, then one table on the whole run and one
-/// from the end of the start-up on.
+/// while the Controller prints (past its start delay, where a misaligned set-up's start-up
+/// transient settles).
 pub fn findings(results: &[RunResult]) -> String {
     let mut s = format!(
         "\n## The weakest specification per factor\n\nOne factor at a time over its grid, every \

@@ -24,8 +24,8 @@ fn limits() -> [Curve; 2] {
     ]
 }
 
-/// One figure per factor: the max nozzle error of its sweep over the whole run and past the
-/// start-up, on a log axis of the error (and of the factor where it spans decades).
+/// One figure per factor: the max nozzle error of its sweep over the whole run and while
+/// printing (past the start delay), on a log axis of the error (and of the factor where it spans decades).
 pub fn sensors(runs: &[RunSpec], _facts: &mut dyn Facts) -> Result<Vec<Figure>, CampaignError> {
     Ok(FACTORS
         .iter()

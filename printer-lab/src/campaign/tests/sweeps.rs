@@ -150,7 +150,7 @@ fn the_pretension_runs_set_the_controller_and_the_plant_alike() {
     }
     let started = runs
         .iter()
-        .find(|r| r.name.ends_with("plant started at the default"))
+        .find(|r| r.name.ends_with("plant started at its default"))
         .unwrap();
     assert_eq!(value(started, "Controller", "tau_pre_min"), Some("1000"));
     assert_eq!(value(started, "Coarse", "tau_pre"), None);
@@ -158,6 +158,18 @@ fn the_pretension_runs_set_the_controller_and_the_plant_alike() {
         .iter()
         .filter(|r| value(r, "Sensors", "ideal").is_some());
     assert_eq!(ideal.count(), 2);
+    // The last setting wins: no run may set the level twice (the ideal scenario's floor after
+    // the run's), nor take the ideal scenario's start without a delay.
+    for r in &runs {
+        let set = |v: &str| {
+            r.settings
+                .iter()
+                .filter(|(c, x, _)| c == "Controller" && x == v)
+                .count()
+        };
+        assert_eq!(set("tau_pre_min"), 1, "{}", r.name);
+        assert_eq!(set("start_delay"), 0, "{}", r.name);
+    }
 }
 
 /// A run that succeeded with this max nozzle error (m), the same while printing.
