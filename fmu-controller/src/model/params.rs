@@ -23,8 +23,8 @@ pub(super) const TORQUE_LIMITS: [f64; 2] = [0.0, DRUM_MOTOR.max];
 
 /// Default of tau_pre_min \[N m\]: below the coarse plant's start pre-tension (the thesis's
 /// 2000 N m), since the peak tensions and torques scale with this floor and the drum motors'
-/// limit binds at the thesis's on the misaligned site; 750 N m loses cables' tautness
-/// (docs/pretension).
+/// limit binds at the thesis's on the misaligned site; a lower floor narrows the accuracy
+/// margin (docs/pretension).
 pub(super) const TAU_PRE_MIN: f64 = 1250.0;
 
 /// Default of start_delay \[s\]: the start-up transient of a misaligned set-up lasts about a
