@@ -95,8 +95,12 @@ impl<T: RealField + Copy> Catenary<T> {
 }
 
 /// asinh(y) / y, accurate also for small y (limit 1 at y = 0).
+///
+/// The series serves up to |y| = 1e-2, where the first term left out, 35 y^8 / 1152, is below
+/// 4e-18, far under the rounding of the sum: a pre-tensioned cable (y = w l / 2H of order
+/// 1e-3) then never takes libm's asinh, whose log1p and hypot cost several times the series.
 pub fn asinhc<T: RealField + Copy>(y: T) -> T {
-    if y.abs() < k(1e-3) {
+    if y.abs() < k(1e-2) {
         let y2 = y * y;
         T::one() - y2 / k(6.0) + y2 * y2 * k(3.0 / 40.0) - y2 * y2 * y2 * k(5.0 / 112.0)
     } else {
@@ -281,6 +285,16 @@ mod tests {
 
     fn dyneema() -> CableProperties {
         CableProperties::from_material(1000.0, 0.01, 60e9, 9.81)
+    }
+
+    #[test]
+    fn the_series_of_asinhc_agrees_with_libm_where_it_serves() {
+        // On both sides of the switch at 1e-2 and across the pre-tensioned cables' 1e-3.
+        for k in 0..=1000 {
+            let y = 1e-4 + f64::from(k) * 1e-5;
+            let libm = y.asinh() / y;
+            assert!((asinhc(y) - libm).abs() <= 2.0 * f64::EPSILON, "{y}");
+        }
     }
 
     #[test]
