@@ -61,6 +61,8 @@ fn the_literal_5_76_is_unstable_at_the_5_ms_step() {
     // Why `ff_lookahead` and `ff_stiffness_gain` exist: the stiffness term at the angles of the
     // sampling instant, with unit gain, feeds the drums back with the cables' stiffness, a
     // loop the 5 ms hold destabilizes.
+    // Unstable: the error grows past 5 cm, or the plants give up on the growing motion
+    // before the 20 s are over.
     let run = |literal: bool| {
         let mut p = coarse_only(Hardware::Ideal, "circle", 0.1);
         if literal {
@@ -68,12 +70,20 @@ fn the_literal_5_76_is_unstable_at_the_5_ms_step() {
                 .set("Controller.ff_lookahead", 0.0)
                 .set("Controller.ff_stiffness_gain", 1.0);
         }
-        p.run(20.0).max_coarse()
+        let (run, failed) = p.attempt(20.0, |_, slave| slave);
+        (run.max_coarse(), failed)
     };
-    let (literal, shipped) = (run(true), run(false));
-    println!("circle, 20 s: max e_A {literal:.3e} m literal (5-76), {shipped:.3e} m as shipped");
-    assert!(literal > 0.05, "{literal}");
-    assert!(literal > 100.0 * shipped, "{literal} vs {shipped}");
+    let ((literal, failed), (shipped, fine)) = (run(true), run(false));
+    println!(
+        "circle, 20 s: max e_A {literal:.3e} m literal (5-76) ({failed:?}), {shipped:.3e} m as \
+         shipped"
+    );
+    assert!(fine.is_none(), "{fine:?}");
+    assert!(failed.is_some() || literal > 0.05, "{literal}");
+    assert!(
+        failed.is_some() || literal > 100.0 * shipped,
+        "{literal} vs {shipped}"
+    );
 }
 
 #[test]

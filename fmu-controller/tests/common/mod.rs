@@ -248,17 +248,28 @@ impl Printer {
         duration: f64,
         wrap: impl FnMut(&str, Box<dyn Slave>) -> Box<dyn Slave>,
     ) -> Run {
+        match self.attempt(duration, wrap) {
+            (run, None) => run,
+            (_, Some(e)) => panic!("the printer run failed: {e}"),
+        }
+    }
+
+    /// Runs `duration` [s]; returns what was recorded up to the end or to a failure, and why
+    /// it failed.
+    pub fn attempt(
+        &self,
+        duration: f64,
+        wrap: impl FnMut(&str, Box<dyn Slave>) -> Box<dyn Slave>,
+    ) -> (Run, Option<String>) {
         let mut sim = self.simulation_with(duration, wrap);
         let points = sim.steps() + 1;
         let mut series =
             TimeSeries::new(self.channels.clone(), 1, points as usize + 1).expecting(points);
         let result = sim.run(&mut [&mut series], &AtomicBool::new(false));
-        if let Err(e) = result {
-            panic!("the printer run failed: {e}");
-        }
-        Run {
+        let run = Run {
             series: series.into_series(),
-        }
+        };
+        (run, result.err().map(|e| e.to_string()))
     }
 }
 
