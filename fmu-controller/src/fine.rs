@@ -27,23 +27,19 @@
 //! ([`Nominal::plate_mass`]). Without it the PI must build the holding force from the error
 //! and the plate lags the track (test `nozzle`, with the coarse plant in the loop).
 //!
-//! Three further terms, each a parameter: the first two on by default, the third opt-in; with
-//! all three off the fine stage is the one above, and with K_D = 0 and `enable_fine_ff` off
-//! too it is (7-2) exactly. Together they bring the nozzle error of a misaligned, deflecting
-//! plant in the wind under a Gauss-Seidel master down by a factor of several (test
-//! `nozzle_order`; the thesis campaign in docs/ has the figures):
-//! - the PI integrates the error its leg forces were computed from (`fine_pi_sampled`, see
-//!   the model's `Issued`): removes the one-step lag v h that a Gauss-Seidel master's order
-//!   gave the integral;
+//! Two further terms, each a parameter and on by default; with both off the fine stage is the
+//! one above, and with K_D = 0 and `enable_fine_ff` off too it is (7-2) exactly. Together they
+//! bring the nozzle error of a misaligned, deflecting plant in the wind down by a factor of
+//! several (test `misalignment`; the thesis campaign in docs/ has the figures):
 //! - the feed-forward is the fine plant's inverse dynamics along the reference
 //!   ([`leg_inverse_dynamics`], `fine_ff_dynamics`), which adds the legs' weight and inertia at
 //!   the tilt the coarse error gives them to m (a_ref, g);
 //! - the dampers' pull by the base's motion is cancelled ([`leg_damping_feed_forward`],
-//!   `f_p_ff_B`): the feed-forward of the measured coarse motion into the platform. It cuts
-//!   the misaligned plant's start transient several times over, but it is off by default: it
-//!   also makes the nozzle much less sensitive to the wind, below what the libcosim
-//!   cross-check's negative test (`test_a_missed_parameter_is_far_outside_the_tolerance`)
-//!   expects a missed wind binding to show in x_B.
+//!   `f_p_ff_B`): the feed-forward of the measured coarse motion into the platform, which
+//!   cuts a misaligned plant's start transient several times over.
+//!
+//! The PI runs on the sampled controller's own schedule (the model's `Issued`), so no master
+//! order shifts its integral.
 
 use nalgebra::{Vector2, Vector3, Vector6};
 use printer_physics::platform::{base_points, generalized_force_map, legs, BasePose};
