@@ -191,6 +191,16 @@ pub(super) fn full_track(
     Ok(facts.track_end(track, speed)? + SETTLE)
 }
 
+/// [`full_track`] for a run with the thesis's start (the `ideal` scenario's): the track from
+/// t = 0, without the system's start delay.
+fn thesis_track(
+    facts: &mut dyn Facts,
+    track: &'static str,
+    speed: f64,
+) -> Result<f64, CampaignError> {
+    Ok(full_track(facts, track, speed)? - facts.parameter("Controller", "start_delay")?)
+}
+
 /// Open and closed loop, each with wind and calm, on the spiral at 0.3 m/s.
 fn wind_rejection(stop: f64) -> Vec<RunSpec> {
     let mut runs = Vec::new();
@@ -278,7 +288,7 @@ fn thesis(facts: &mut dyn Facts) -> Result<Vec<RunSpec>, CampaignError> {
         for track in TRACKS {
             for speed in SPEEDS {
                 let name = format!("{} {track} {speed}", v.label);
-                let stop = full_track(facts, track, speed)?;
+                let stop = thesis_track(facts, track, speed)?;
                 runs.push(spec(group, name, base(track, speed, v, true), stop));
             }
         }
@@ -305,7 +315,7 @@ fn thesis(facts: &mut dyn Facts) -> Result<Vec<RunSpec>, CampaignError> {
     }
     let mut s = base("spiral", 0.3, DUAL, true);
     s.push(set("Coarse", "deflection_enabled", true));
-    let stop = full_track(facts, "spiral", 0.3)?;
+    let stop = thesis_track(facts, "spiral", 0.3)?;
     runs.push(spec(
         "support deflection (spiral, 0.3 m/s)",
         "deflection".into(),
@@ -334,7 +344,11 @@ fn thesis(facts: &mut dyn Facts) -> Result<Vec<RunSpec>, CampaignError> {
                     let undo = BEFORE.iter().chain(&NOMINAL_GEOMETRY);
                     s.extend(undo.map(|(v, x)| set("Controller", v, x)));
                 }
-                let stop = full_track(facts, track, speed)?;
+                let stop = if realistic {
+                    full_track(facts, track, speed)?
+                } else {
+                    thesis_track(facts, track, speed)?
+                };
                 group_runs.push(spec(group, name, s, stop));
             }
         }

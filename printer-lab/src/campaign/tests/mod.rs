@@ -24,7 +24,11 @@ use crate::observe::Summary;
 const LENGTHS: [f64; 4] = [39.0, 22.0, 27.0, 33.0];
 const ANCHORS: [[f64; 2]; 4] = [[-4.0, -3.0], [-4.0, 3.0], [4.0, 3.0], [4.0, -3.0]];
 
-/// Facts known in advance: a track takes its length over the speed.
+/// The Controller's start delay [`Known`] gives (s).
+const START_DELAY: f64 = 1.0;
+
+/// Facts known in advance: a track ends the start delay and its length over the speed after
+/// the start.
 struct Known {
     asked: Vec<(&'static str, f64)>,
 }
@@ -33,13 +37,16 @@ impl Facts for Known {
     fn track_end(&mut self, track: &'static str, speed: f64) -> Result<f64, CampaignError> {
         self.asked.push((track, speed));
         let i = TRACKS.iter().position(|t| *t == track).unwrap();
-        Ok(LENGTHS[i] / speed)
+        Ok(START_DELAY + LENGTHS[i] / speed)
     }
     fn nominal_anchors(&mut self) -> Result<[[f64; 2]; 4], CampaignError> {
         Ok(ANCHORS)
     }
     fn parameter(&mut self, component: &str, variable: &str) -> Result<f64, CampaignError> {
         let name = format!("{component}.{variable}");
+        if name == "Controller.start_delay" {
+            return Ok(START_DELAY);
+        }
         Ok(DEFAULTS
             .iter()
             .find(|(n, _)| *n == name)
@@ -95,11 +102,16 @@ fn campaigns_have_unique_run_names_and_positive_stop_times() {
     let thesis = find("thesis").unwrap().runs(&mut facts).unwrap();
     assert_eq!(thesis.len(), 124);
     assert!(find("hurricane").is_none());
-    // A whole track runs for the Controller's duration plus 2 s to settle.
+    // A whole track runs for the Controller's duration plus 2 s to settle, after the start
+    // delay where the run keeps it.
     let stop = |name: &str| thesis.iter().find(|r| r.name == name).unwrap().stop;
     assert_eq!(stop("nominal hinf circle 0.3"), 22.0 / 0.3 + 2.0);
     assert_eq!(stop("dual-stage full_story 0.5"), 33.0 / 0.5 + 2.0);
     assert_eq!(stop("deflection"), 39.0 / 0.3 + 2.0);
+    assert_eq!(
+        stop("realistic dual-stage full_story 0.5"),
+        1.0 + 33.0 / 0.5 + 2.0
+    );
     assert_eq!(stop("set-up 3"), 20.0);
 }
 

@@ -70,7 +70,8 @@ fn the_thesis_experiments_run_ideal_but_for_the_realistic_dual_stage() {
             .cloned()
             .collect();
         assert_eq!(without, real.settings, "{}", real.name);
-        assert_eq!(ideal_run.stop, real.stop);
+        // The realistic run waits the start delay at the track's start, the ideal one does not.
+        assert_eq!(ideal_run.stop + 1.0, real.stop);
     }
     // What can still be undone of the controller before the improvements.
     for r in group(DUAL_STAGE_BEFORE) {
@@ -97,7 +98,7 @@ fn the_sensor_sweep_varies_one_factor_at_a_time_around_the_defaults() {
         .find(|r| r.name == "realistic dual-stage full_story 0.5")
         .unwrap();
     assert!(dual.settings.iter().all(|s| defaults.settings.contains(s)));
-    assert_eq!(defaults.stop, 33.0 / 0.5 + 2.0);
+    assert_eq!(defaults.stop, 1.0 + 33.0 / 0.5 + 2.0);
     for (name, v) in [
         ("tracker_noise", "50e-6"),
         ("tracker_latency", "5e-3"),
