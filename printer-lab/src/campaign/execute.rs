@@ -17,7 +17,7 @@ use cosim::observe::Observer;
 
 use super::trace::{tracer, Trace};
 use super::{CampaignError, RunSpec};
-use crate::observe::{Summary, SummaryReport};
+use crate::observe::{find, Summary, SummaryReport};
 
 /// A run's metrics: the numbers of the report's tables.
 #[derive(Debug, Clone, PartialEq)]
@@ -112,14 +112,6 @@ fn index(
         .map(|i| (s, i))
 }
 
-/// The Boolean output `var` of any component.
-fn flag(outputs: &[Ports], var: &str) -> Option<(usize, usize)> {
-    outputs.iter().enumerate().find_map(|(s, p)| {
-        let i = p.bool_names.iter().position(|n| n == var)?;
-        Some((s, i))
-    })
-}
-
 impl Observer for Extra {
     fn start(&mut self, names: &[String], outputs: &[Ports]) -> std::io::Result<()> {
         self.torques = (1..=4)
@@ -128,7 +120,8 @@ impl Observer for Extra {
         self.position = index(names, outputs, "Coarse", "x_A")
             .zip(index(names, outputs, "Coarse", "y_A"))
             .map(|(x, y)| [x, y]);
-        self.flags = [flag(outputs, "motor_limited"), flag(outputs, "leg_limited")];
+        let flag = |var| find(outputs, |p| &p.bool_names, var);
+        self.flags = [flag("motor_limited"), flag("leg_limited")];
         self.limited = Limited {
             motor: self.flags[0].map(|_| false),
             leg: self.flags[1].map(|_| false),

@@ -9,6 +9,7 @@ mod scale;
 mod summary;
 
 pub use plots::{Plots, PLOT_FILES};
+pub(crate) use summary::find;
 pub use summary::{ErrorStats, Summary, SummaryReport};
 
 #[cfg(test)]

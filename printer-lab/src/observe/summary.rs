@@ -213,7 +213,8 @@ impl Summary {
     }
 }
 
-fn find(
+/// The output `name` among the names `pick` gives of each component: (component, index).
+pub(crate) fn find(
     outputs: &[Ports],
     pick: impl Fn(&Ports) -> &Vec<String>,
     name: &str,
